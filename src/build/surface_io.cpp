@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
@@ -333,7 +334,137 @@ std::string check_closed(const TriangleSurface& s) {
         return fmt::format("the surface is not consistently oriented or not manifold: {} edge(s) are traversed twice in "
                            "the same direction",
                            flipped);
-    return {};
+    return check_self_intersection(s);
+}
+
+namespace {
+
+using Vec = std::array<real_t, 3>;
+Vec sub(const Point& a, const Point& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+Vec cross(const Vec& a, const Vec& b) {
+    return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+real_t dot(const Vec& a, const Vec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+
+// Does the open segment p-q cross the interior of triangle (a, b, c)? Möller-Trumbore with the
+// end points and the triangle's boundary excluded by a relative margin, so that triangles that
+// only touch along a shared vertex or edge, or within round-off of each other, do not count.
+bool segment_crosses_triangle(const Point& p, const Point& q, const Point& a, const Point& b, const Point& c,
+                              Point& hit) {
+    constexpr real_t eps = 1e-9;
+    const Vec d = sub(q, p), e1 = sub(b, a), e2 = sub(c, a);
+    const Vec h = cross(d, e2);
+    const real_t det = dot(e1, h);
+    const real_t scale = std::sqrt(dot(d, d) * dot(e1, e1) * dot(e2, e2));
+    if (!(std::fabs(det) > eps * scale)) return false;  // parallel or coplanar: not a crossing
+    const Vec s = sub(p, a);
+    const real_t u = dot(s, h) / det;
+    if (u <= eps || u >= 1 - eps) return false;
+    const Vec qv = cross(s, e1);
+    const real_t v = dot(d, qv) / det;
+    if (v <= eps || u + v >= 1 - eps) return false;
+    const real_t t = dot(e2, qv) / det;
+    if (t <= eps || t >= 1 - eps) return false;
+    hit = {p[0] + t * d[0], p[1] + t * d[1], p[2] + t * d[2]};
+    return true;
+}
+
+}  // namespace
+
+std::string check_self_intersection(const TriangleSurface& s) {
+    const std::size_t n = s.triangles.size();
+    if (n < 2) return {};
+    // Broad phase: a uniform grid of the triangles' bounding boxes, cell = mean box size.
+    std::vector<std::array<real_t, 6>> box(n);
+    Point lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+    real_t mean_size = 0;
+    for (std::size_t t = 0; t < n; ++t) {
+        auto& b = box[t];
+        b = {1e300, 1e300, 1e300, -1e300, -1e300, -1e300};
+        for (index_t v : s.triangles[t])
+            for (std::size_t j = 0; j < 3; ++j) {
+                const real_t x = s.vertices[static_cast<std::size_t>(v)][j];
+                b[j] = std::min(b[j], x);
+                b[j + 3] = std::max(b[j + 3], x);
+            }
+        for (std::size_t j = 0; j < 3; ++j) {
+            lo[j] = std::min(lo[j], b[j]);
+            hi[j] = std::max(hi[j], b[j + 3]);
+            mean_size += (b[j + 3] - b[j]) / (3.0 * static_cast<real_t>(n));
+        }
+    }
+    const real_t cell = std::max(mean_size, 1e-12 * std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2], 1e-300}));
+    std::array<std::int64_t, 3> dims{};
+    for (std::size_t j = 0; j < 3; ++j)
+        dims[j] = std::clamp<std::int64_t>(static_cast<std::int64_t>((hi[j] - lo[j]) / cell) + 1, 1, 512);
+    auto cell_of = [&](real_t x, std::size_t j) {
+        const auto k = static_cast<std::int64_t>((x - lo[j]) / (hi[j] - lo[j] + 1e-300) * static_cast<real_t>(dims[j]));
+        return std::clamp<std::int64_t>(k, 0, dims[j] - 1);
+    };
+    std::vector<std::pair<std::int64_t, std::uint32_t>> entries;  // (cell, triangle)
+    for (std::size_t t = 0; t < n; ++t) {
+        const auto& b = box[t];
+        for (std::int64_t i = cell_of(b[0], 0); i <= cell_of(b[3], 0); ++i)
+            for (std::int64_t j = cell_of(b[1], 1); j <= cell_of(b[4], 1); ++j)
+                for (std::int64_t k = cell_of(b[2], 2); k <= cell_of(b[5], 2); ++k)
+                    entries.emplace_back((i * dims[1] + j) * dims[2] + k, static_cast<std::uint32_t>(t));
+    }
+    std::sort(entries.begin(), entries.end());
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
+    for (std::size_t i = 0; i < entries.size();) {
+        std::size_t j = i;
+        while (j < entries.size() && entries[j].first == entries[i].first) ++j;
+        for (std::size_t a = i; a < j; ++a)
+            for (std::size_t b = a + 1; b < j; ++b) {
+                const auto ta = entries[a].second, tb = entries[b].second;
+                const auto& ba = box[ta];
+                const auto& bb = box[tb];
+                bool overlap = true;
+                for (std::size_t k = 0; k < 3; ++k) overlap = overlap && ba[k] <= bb[k + 3] && bb[k] <= ba[k + 3];
+                if (overlap) pairs.emplace_back(std::min(ta, tb), std::max(ta, tb));
+            }
+        i = j;
+    }
+    std::sort(pairs.begin(), pairs.end());
+    pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+    // Narrow phase. Triangles sharing an edge are neighbours; sharing one vertex, they can only
+    // cross through the edges opposite that vertex; otherwise any edge of one may cross the other.
+    std::size_t crossing = 0;
+    std::uint32_t first_a = 0, first_b = 0;
+    Point first_hit{};
+    for (const auto& [ta, tb] : pairs) {
+        const auto& A = s.triangles[ta];
+        const auto& B = s.triangles[tb];
+        int shared = 0;
+        for (index_t va : A)
+            for (index_t vb : B) shared += va == vb ? 1 : 0;
+        if (shared >= 2) continue;
+        const auto P = [&](index_t v) -> const Point& { return s.vertices[static_cast<std::size_t>(v)]; };
+        bool hit = false;
+        Point where{};
+        auto edges_of_cross = [&](const std::array<index_t, 3>& X, const std::array<index_t, 3>& Y) {
+            for (std::size_t k = 0; k < 3 && !hit; ++k) {
+                const index_t p = X[k], q = X[(k + 1) % 3];
+                if (shared == 1 && (std::find(Y.begin(), Y.end(), p) != Y.end() || std::find(Y.begin(), Y.end(), q) != Y.end()))
+                    continue;  // an edge from the shared vertex meets Y's plane only there
+                hit = segment_crosses_triangle(P(p), P(q), P(Y[0]), P(Y[1]), P(Y[2]), where);
+            }
+        };
+        edges_of_cross(A, B);
+        edges_of_cross(B, A);
+        if (hit) {
+            if (crossing == 0) {
+                first_a = ta;
+                first_b = tb;
+                first_hit = where;
+            }
+            ++crossing;
+        }
+    }
+    if (crossing == 0) return {};
+    return fmt::format("the surface intersects itself: {} pair(s) of triangles cross, e.g. triangles {} and {} (1-based, "
+                       "in file order) near ({:.6g}, {:.6g}, {:.6g})",
+                       crossing, first_a + 1, first_b + 1, first_hit[0], first_hit[1], first_hit[2]);
 }
 
 }  // namespace myodyn::build

@@ -27,7 +27,12 @@ TriangleSurface read_vtp(const std::string& path);
 TriangleSurface read_legacy_vtk(const std::string& path);
 
 // Every edge shared by exactly two triangles, traversed in opposite directions (closed and
-// consistently oriented); returns an empty string when it is, else what is wrong.
+// consistently oriented), and no two triangles crossing (check_self_intersection); returns an
+// empty string when it is, else what is wrong.
 std::string check_closed(const TriangleSurface& s);
+
+// No two triangles cross each other's interior (touching along shared vertices and edges is
+// allowed). A bucket grid finds the candidate pairs, so the cost is about linear in the triangles.
+std::string check_self_intersection(const TriangleSurface& s);
 
 }  // namespace myodyn::build

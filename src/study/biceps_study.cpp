@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <mutex>
 #include <thread>
 
@@ -14,6 +15,8 @@
 
 #include "build/biceps_model.hpp"
 #include "io/compile.hpp"
+#include "output/history_writers.hpp"
+#include "output/vtu_writer.hpp"
 #include "solver/explicit_solver.hpp"
 #include "study/study_report.hpp"
 #include "study/trace.hpp"
@@ -108,7 +111,14 @@ void run_case(PreparedCase& c) {
         std::vector<index_t> nodes{m.find_node(c.watch_node)};
         if (c.ball_node != 0) nodes.push_back(m.find_node(c.ball_node));
         TraceRecorder trace(nodes, 0.1);
-        solver::Observer* observers[] = {&trace};
+        // Each case keeps what `myodyn run` would write: the CSV histories its *DATABASE_* cards
+        // ask for and the ParaView series (states.pvd) at its *DATABASE_BINARY_D3PLOT interval.
+        const std::string dir = fs::path(c.deck_path).parent_path().string();
+        const real_t t_end = m.control.end_time;
+        std::vector<std::unique_ptr<output::OutputWriter>> writers = output::make_csv_histories(m, dir, t_end);
+        if (m.output.d3plot_dt > 0) writers.push_back(std::make_unique<output::VtuSeries>(dir, m.output.d3plot_dt));
+        std::vector<solver::Observer*> observers{&trace};
+        for (auto& w : writers) observers.push_back(w.get());
         State state;
         Workspace ws;
         solver::RunOptions opt;

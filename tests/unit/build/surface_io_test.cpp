@@ -1,6 +1,7 @@
 // Unit tests of build/surface_io: the same closed, outward-oriented box read from STL (ASCII and
 // binary), OBJ, VTP and legacy VTK gives the same 8 vertices and 12 triangles; bad files are
 // clear errors naming the file (and line for text formats); open surfaces are detected.
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <iterator>
@@ -142,6 +143,68 @@ TEST(SurfaceIo, OpenAndInconsistentSurfacesAreDetected) {
     TriangleSurface flipped = s;
     std::swap(flipped.triangles[0][1], flipped.triangles[0][2]);
     EXPECT_NE(check_closed(flipped), "");
+}
+
+TriangleSurface box_surface(Point shift) {
+    TriangleSurface s;
+    for (const Point& c : k_corner) s.vertices.push_back({c[0] + shift[0], c[1] + shift[1], c[2] + shift[2]});
+    for (const auto& q : k_quad) {
+        s.triangles.push_back({static_cast<index_t>(q[0]), static_cast<index_t>(q[1]), static_cast<index_t>(q[2])});
+        s.triangles.push_back({static_cast<index_t>(q[0]), static_cast<index_t>(q[2]), static_cast<index_t>(q[3])});
+    }
+    return s;
+}
+
+TriangleSurface merged(const TriangleSurface& a, const TriangleSurface& b) {
+    TriangleSurface s = a;
+    const auto off = static_cast<index_t>(a.vertices.size());
+    s.vertices.insert(s.vertices.end(), b.vertices.begin(), b.vertices.end());
+    for (const auto& t : b.triangles) s.triangles.push_back({t[0] + off, t[1] + off, t[2] + off});
+    return s;
+}
+
+// A UV sphere of radius r: closed, outward, no crossings; n_lat x n_lon quads split in two.
+TriangleSurface sphere(real_t r, int n_lat, int n_lon) {
+    TriangleSurface s;
+    s.vertices.push_back({0, 0, r});
+    for (int i = 1; i < n_lat; ++i)
+        for (int j = 0; j < n_lon; ++j) {
+            const double th = M_PI * i / n_lat, ph = 2 * M_PI * j / n_lon;
+            s.vertices.push_back({r * std::sin(th) * std::cos(ph), r * std::sin(th) * std::sin(ph), r * std::cos(th)});
+        }
+    s.vertices.push_back({0, 0, -r});
+    const auto ring = [&](int i, int j) { return static_cast<index_t>(1 + (i - 1) * n_lon + (j % n_lon)); };
+    const auto south = static_cast<index_t>(s.vertices.size() - 1);
+    for (int j = 0; j < n_lon; ++j) s.triangles.push_back({0, ring(1, j), ring(1, j + 1)});
+    for (int i = 1; i + 1 < n_lat; ++i)
+        for (int j = 0; j < n_lon; ++j) {
+            s.triangles.push_back({ring(i, j), ring(i + 1, j), ring(i + 1, j + 1)});
+            s.triangles.push_back({ring(i, j), ring(i + 1, j + 1), ring(i, j + 1)});
+        }
+    for (int j = 0; j < n_lon; ++j) s.triangles.push_back({south, ring(n_lat - 1, j + 1), ring(n_lat - 1, j)});
+    return s;
+}
+
+TEST(SurfaceIo, SelfIntersectingSurfacesAreDetected) {
+    // A fine sphere (3,200 triangles) is closed and does not cross itself.
+    const TriangleSurface ball = sphere(20, 40, 40);
+    EXPECT_EQ(check_closed(ball), "");
+    // Two disjoint boxes: each closed, no crossing.
+    EXPECT_EQ(check_closed(merged(box_surface({0, 0, 0}), box_surface({50, 0, 0}))), "");
+    // Two boxes that overlap: every edge is still shared by two opposite triangles, so only the
+    // crossing test can tell. The first box's x = 10 face is cut by the second's faces.
+    const std::string both = check_closed(merged(box_surface({0, 0, 0}), box_surface({5, 5, 5})));
+    EXPECT_NE(both.find("intersects itself"), std::string::npos) << both;
+    // A sphere with one vertex pulled through the far side: its fan pierces the opposite cap.
+    TriangleSurface dented = ball;
+    dented.vertices[0] = {0.5, 0.3, -25};
+    const std::string dent = check_self_intersection(dented);
+    EXPECT_NE(dent.find("intersects itself"), std::string::npos) << dent;
+    // Touching along a shared vertex only (two tetrahedra joined tip to tip) is not a crossing.
+    TriangleSurface tips;
+    tips.vertices = {{0, 0, 0}, {10, 0, 0}, {0, 10, 0}, {0, 0, 10}, {0, 0, 20}, {10, 0, 20}, {0, 10, 20}};
+    tips.triangles = {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {2, 0, 3}, {4, 5, 6}, {4, 3, 5}, {5, 3, 6}, {6, 3, 4}};
+    EXPECT_EQ(check_self_intersection(tips), "");
 }
 
 }  // namespace
