@@ -97,6 +97,7 @@ void measure(PreparedCase& c, const NodeTrace& watch, const NodeTrace* ball) {
     const std::size_t lo = k >= 3 ? k - 3 : 0, hi = std::min(t.size() - 1, k + 3);
     if (hi > lo) r.peak_force = c.ball_mass * (ball->velocity[hi][2] - ball->velocity[lo][2]) / (t[hi] - t[lo]);
     if (r.peak_displacement > 0) r.stiffness = r.peak_force / r.peak_displacement;
+    r.rebound_speed = ball->velocity.back()[2];
 }
 
 void run_case(PreparedCase& c) {

@@ -44,6 +44,8 @@ struct CaseResult {
     real_t peak_time = 0;          // ms
     real_t peak_force = 0;         // kN: impact force on the ball at the maximum displacement
     real_t stiffness = 0;          // kN/mm: peak_force / peak_displacement (impact only)
+    real_t rebound_speed = 0;      // mm/ms: the ball's upward speed at the end (impact only; > 0:
+                                   // the muscle gave the ball's momentum back)
     real_t energy_error = 0;       // energy balance error at the end (Energies::balance_error: the
                                    // ratio is meaningless once active muscles do work)
     real_t wall_seconds = 0;

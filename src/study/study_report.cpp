@@ -105,11 +105,11 @@ void write_biceps_results(const BicepsStudyOptions& o, const std::vector<CaseRes
     {
         std::ofstream out(dir + "/results.csv");
         out << "case,activation,kind,status,peak_displacement_mm,peak_time_ms,stiffness_kn_per_mm,peak_force_kn,"
-               "energy_error,wall_seconds\n";
+               "rebound_speed_mm_per_ms,energy_error,wall_seconds\n";
         for (const auto& r : rs)
-            out << fmt::format("{},{:.4g},{},{},{:.6g},{:.6g},{:.6g},{:.6g},{:.3e},{:.3f}\n", r.name, r.activation, r.kind,
-                               r.status.substr(0, r.status.find(':')), r.peak_displacement, r.peak_time, r.stiffness,
-                               r.peak_force, r.energy_error, r.wall_seconds);
+            out << fmt::format("{},{:.4g},{},{},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.3e},{:.3f}\n", r.name, r.activation,
+                               r.kind, r.status.substr(0, r.status.find(':')), r.peak_displacement, r.peak_time,
+                               r.stiffness, r.peak_force, r.rebound_speed, r.energy_error, r.wall_seconds);
     }
     const bool plots = gnuplot_available();
     std::string md = "# Biceps study (paper section 4.1, Figs. 15-19)\n\n";
@@ -133,12 +133,12 @@ void write_biceps_results(const BicepsStudyOptions& o, const std::vector<CaseRes
         write_curves(dir + "/curves_" + k.kind + ".csv", sel);
         if (plots) plot_curves(dir, k.kind, sel.size(), k.title, k.ylabel);
         md += fmt::format("## {}\n\n![{}]({}.png)\n\n| activation | status | peak displacement (mm) | at (ms) |{}\n|---|---|---|---|{}\n",
-                          k.title, k.kind, k.kind, std::string(k.kind) == "impact" ? " force (kN) | stiffness (kN/mm) |" : "",
-                          std::string(k.kind) == "impact" ? "---|---|" : "");
+                          k.title, k.kind, k.kind, std::string(k.kind) == "impact" ? " force (kN) | stiffness (kN/mm) | rebound (m/s) |" : "",
+                          std::string(k.kind) == "impact" ? "---|---|---|" : "");
         for (const auto* r : sel)
             md += fmt::format("| {:.2f} | {} | {:.4g} | {:.4g} |{}\n", r->activation, r->status.substr(0, 40),
                               r->peak_displacement, r->peak_time,
-                              std::string(k.kind) == "impact" ? fmt::format(" {:.4g} | {:.4g} |", r->peak_force, r->stiffness)
+                              std::string(k.kind) == "impact" ? fmt::format(" {:.4g} | {:.4g} | {:.3g} |", r->peak_force, r->stiffness, r->rebound_speed)
                                                               : "");
         md += "\n";
         if (std::string(k.kind) == "impact") {

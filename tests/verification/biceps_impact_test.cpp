@@ -30,6 +30,10 @@ TEST(BicepsImpact, ActivationReducesTheIndentationAndEnergyIsAccountedFor) {
         EXPECT_GT(r.peak_displacement, 1.0) << r.name;
         EXPECT_GT(r.peak_time, o.impact_delay) << r.name;
         EXPECT_GT(r.peak_force, 0.0) << r.name;
+        // The held muscle gives the momentum back: the ball leaves upwards, slower than it came
+        // (10 km/h = 2.778 mm/ms; the soft tissue and the fibres' damping keep part of the energy).
+        EXPECT_GT(r.rebound_speed, 0.1) << r.name;
+        EXPECT_LT(r.rebound_speed, 2.778) << r.name;
     }
     // The passive run balances energy to round-off level; the active one to 3% (the bound:
     // the active fibres' work enters the internal energy, ringing tissue dissipates through bulk
