@@ -2,6 +2,7 @@
 // Exit codes: 0 normal, 2 input error (also a refused checkpoint, a bad plot request),
 // 3 unsupported keywords, 4 unstable run, 130 / 143 stopped by SIGINT / SIGTERM (a checkpoint
 // to continue from is in the output folder).
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -50,7 +51,9 @@ struct CheckRequest {
 
 // `myodyn check`: text (below) or --format json (io::check_json: counts, keyword counts, parts,
 // materials, parameters, include tree, missing includes, warnings, unsupported with count and
-// first location; an input error is {"status": "input_error", "error": {...}} with exit 2).
+// first location, and the three keyword lists simulated / read-not-simulated / unknown from the
+// keyword table in io/keywords.cpp; an input error is {"status": "input_error", "error": {...}}
+// with exit 2). Exit 3 when the run would refuse the deck.
 int check_command(const CheckRequest& rq) {
     const std::string& deck = rq.deck;
     io::Deck d;
@@ -76,7 +79,9 @@ int check_command(const CheckRequest& rq) {
     fmt::print("nodes: {}\n", m.n_nodes());
     std::map<std::string, index_t> per_type;
     for (const auto& b : m.blocks) per_type[to_string(b.type)] += b.n_elements;
-    fmt::print("elements: {}", m.n_elements());
+    if (m.shells.size() > 0) per_type["shell"] = m.shells.size();
+    if (m.discretes.size() > 0) per_type["discrete"] = m.discretes.size();
+    fmt::print("elements: {}", m.n_elements() + m.shells.size() + m.discretes.size());
     for (const auto& [t, n] : per_type) fmt::print("  {} {}", t, n);
     fmt::print("\nparts: {}\n", m.parts.size());
     for (const auto& p : m.parts) {
@@ -89,6 +94,9 @@ int check_command(const CheckRequest& rq) {
         index_t n = 0;
         for (const auto& b : m.blocks)
             if (m.parts[b.part].id == p.id) n += b.n_elements;
+        const auto pi = static_cast<index_t>(&p - m.parts.data());
+        n += static_cast<index_t>(std::count(m.shells.part.begin(), m.shells.part.end(), pi) +
+                                  std::count(m.discretes.part.begin(), m.discretes.part.end(), pi));
         fmt::print("  part {:<8} {:<24} section {:<16} material {:<24} elements {}\n", p.id, p.title, sec, mat, n);
     }
     fmt::print("curves: {}\n", m.curves.size());
@@ -105,6 +113,7 @@ int check_command(const CheckRequest& rq) {
     if (d.files.size() > 1 || !d.missing_includes.empty())
         fmt::print("include tree ({} files):\n{}", d.files.size(), io::include_tree_text(d));
     for (const auto& w : r.warnings) fmt::print("warning: {}\n", w);
+    fmt::print("{}", io::keyword_lists_text(r));
     print_unsupported(r.unsupported);
     return r.unsupported.empty() ? exit_ok : exit_unsupported;
 }
@@ -147,10 +156,12 @@ real_t vtu_interval(const Model& m, const RunRequest& rq, real_t t_end) {
 
 // The writers of the run; a restart (cp) also continues the VTU series and checkpoints that the
 // checkpointed run wrote, at their intervals, unless the command line sets new ones.
-RunOutputs make_outputs(const Model& m, const RunRequest& rq, real_t t_end, const output::Checkpoint* cp) {
+// ws: the run's Workspace (glstat and matsum read the element steps and work it holds).
+RunOutputs make_outputs(const Model& m, const RunRequest& rq, real_t t_end, const output::Checkpoint* cp,
+                        const Workspace& ws) {
     RunOutputs out;
-    for (auto* make : {&output::make_csv_histories, &output::make_ascii_histories})
-        for (auto& w : make(m, rq.dir, t_end)) out.writers.push_back(std::move(w));
+    for (auto& w : output::make_csv_histories(m, rq.dir, t_end)) out.writers.push_back(std::move(w));
+    for (auto& w : output::make_ascii_histories(m, rq.dir, t_end, &ws)) out.writers.push_back(std::move(w));
     const real_t vtu_dt = vtu_interval(m, rq, t_end);
     if (vtu_dt > 0 || (cp && output::has_output(*cp, "states.pvd")))
         out.writers.push_back(std::make_unique<output::VtuSeries>(rq.dir, vtu_dt));
@@ -178,6 +189,7 @@ void log_start(output::RunLog& log, const Model& m, const RunRequest& rq, const 
     log.line(fmt::format("threads: {}", threads));
     log.line(fmt::format("model: {} nodes, {} elements, {} parts", m.n_nodes(), m.n_elements(), m.parts.size()));
     log.line(fmt::format("end time: {}  end cycle: {}", t_end, m.control.end_cycle));
+    if (const std::string units = output::units_log_line(m.control); !units.empty()) log.line(units);
     for (const auto& w : r.warnings) log.line("warning: " + w);
 }
 
@@ -202,9 +214,8 @@ struct Outcome {
 
 // Runs to the end; a SIGINT/SIGTERM stops it after a complete cycle, which is then saved in a
 // checkpoint before every file is closed with it as the final state.
-Outcome execute_run(const Model& m, State& state, RunOutputs& outputs, const solver::RunOptions& opt) {
+Outcome execute_run(const Model& m, State& state, Workspace& ws, RunOutputs& outputs, const solver::RunOptions& opt) {
     output::install_stop_signal_handlers();
-    Workspace ws;
     Outcome out;
     const auto wall0 = std::chrono::steady_clock::now();
     try {
@@ -260,7 +271,8 @@ int run_command(RunRequest rq) {
         log.line("");
     }
     log_start(log, m, rq, r, used_threads, t_end);
-    RunOutputs outputs = make_outputs(m, rq, t_end, opt.resume ? &cp : nullptr);
+    Workspace ws;  // before the writers, which keep a pointer to it
+    RunOutputs outputs = make_outputs(m, rq, t_end, opt.resume ? &cp : nullptr, ws);
     if (opt.resume) {
         std::vector<output::OutputWriter*> list;
         for (auto& w : outputs.writers) list.push_back(w.get());
@@ -268,11 +280,15 @@ int run_command(RunRequest rq) {
         state = std::move(cp.state);
         log.line(fmt::format("restart from {} at t = {}, cycle {}", rq.restart, state.time, state.cycle));
     }
-    const Outcome out = execute_run(m, state, outputs, opt);
+    const Outcome out = execute_run(m, state, ws, outputs, opt);
     const solver::RunResult& res = out.result;
     output::write_summary(rq.dir + "/summary.json", m, state, res, used_threads, out.status);
     if (outputs.checkpoint->written() > 0) log.line("checkpoint: " + outputs.checkpoint->path());
     log_finish(log, state, res, out.status);
+    for (const std::string& w : res.warnings) {
+        log.line("warning: " + w);
+        fmt::print(stderr, "myodyn: warning: {}\n", w);
+    }
     if (out.signal != 0) {
         fmt::print(stderr, "myodyn: {}\n", res.message);
         return 128 + out.signal;
@@ -334,8 +350,8 @@ int main(int argc, char** argv) {
     std::vector<myodyn::id_t> plot_nodes;
     CLI::App* plot = app.add_subcommand("plot", "PNG plots of a run's histories (gnuplot) into DIR/plots/");
     plot->add_option("dir", plot_rq.dir, "output folder of a run")->required();
-    plot->add_option("--what", plot_rq.what, "energy, nodes, elements or all (default)")
-        ->check(CLI::IsMember({"energy", "nodes", "elements", "all"}));
+    plot->add_option("--what", plot_rq.what, "energy, nodes, elements, contact or all (default)")
+        ->check(CLI::IsMember({"energy", "nodes", "elements", "contact", "all"}));
     plot->add_option("--nodes", plot_nodes, "history nodes to plot, e.g. 12,40 (default: the first 8)")->delimiter(',');
     plot->add_option("--units", plot_rq.units, "unit system for the axis labels: " + output::known_unit_systems());
 

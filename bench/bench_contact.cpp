@@ -5,9 +5,20 @@
 // cycles (a fast impact: 1/400 of a segment a cycle), so the periodic search is in the time; the
 // counter "searches" shows how many the timed loop ran.
 // Run: build/release/bench/bench_contact --benchmark_counters_tabular=true
+// Instruction counts (load independent): `bench_contact --calls N` runs N calls on one thread
+// without the benchmark library and prints a hash of the forces (results must not change), e.g.
+//   valgrind --tool=callgrind --toggle-collect='myodyn::contact::compute_contact_forces*'
+//            build/release/bench/bench_contact --calls 84
+// Ir / (N x slave nodes) is the instruction count per slave node-cycle (84 calls: 2 searches per
+// pass, about the benchmark's mix).
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
+#include <chrono>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <vector>
 
 #include "bench_models.hpp"
@@ -83,6 +94,43 @@ void BM_ContactForces(benchmark::State& st) {
 
 BENCHMARK(BM_ContactForces)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// N calls on one thread; prints wall ns per slave node-cycle and the counters.
+int run_calls(int n) {
+    omp_set_num_threads(1);
+    ContactFixture& c = contact_fixture();
+    const real_t dt = 0.5;
+    real_t t = 0;
+    const auto searches0 = c.st.n_searches;
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int k = 0; k < n; ++k) {
+        std::fill(c.f.begin(), c.f.end(), 0.0);
+        contact::compute_contact_forces(c.sys, c.st, c.ws, c.x.data(), c.v.data(), c.mass.data(), t, dt, c.f.data());
+        t += dt;
+    }
+    const double ns = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count();
+    std::uint64_t hash = 1469598103934665603ull;  // FNV-1a over the bytes of the last forces
+    for (const real_t f : c.f) {
+        std::uint64_t b = 0;
+        std::memcpy(&b, &f, sizeof b);
+        hash = (hash ^ b) * 1099511628211ull;
+    }
+    std::size_t candidates = 0;
+    for (const auto& pw : c.ws.passes) candidates += pw.candidates.items.size();
+    std::printf("candidates %zu\n", candidates);
+    std::printf("calls %d slave_nodes %d searches %lld active %d force_hash %016llx wall_ns_per_slave_cycle %.1f\n", n,
+                static_cast<int>(c.slave_nodes), static_cast<long long>(c.st.n_searches - searches0),
+                static_cast<int>(c.st.n_active), static_cast<unsigned long long>(hash),
+                ns / (static_cast<double>(n) * c.slave_nodes));
+    return 0;
+}
+
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+    if (argc == 3 && std::strcmp(argv[1], "--calls") == 0) return run_calls(std::atoi(argv[2]));
+    benchmark::Initialize(&argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}

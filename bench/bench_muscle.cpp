@@ -6,9 +6,10 @@
 // The trusses (100 fibres x 1,000 segments) stretch and shorten between cycles, so every cached
 // segment moves a little as in a run.
 // Run:   build/release/bench/bench_muscle --benchmark_counters_tabular=true
-// Count: build/release/bench/bench_muscle count [N]   (N kernel passes, for callgrind:
-//   valgrind --tool=callgrind --toggle-collect='myodyn::element::truss_muscle_forces*' \
-//       build/release/bench/bench_muscle count 5   -> Ir / (5 x 100,000) per truss-cycle)
+// Count: build/release/bench/bench_muscle count [N]   (N kernel passes, for callgrind, one line:
+//   valgrind --tool=callgrind --toggle-collect='myodyn::element::truss_muscle_forces*'
+//       build/release/bench/bench_muscle count N; Ir(N = 13) - Ir(N = 3) over 10 x 100,000 is
+//   the steady-state count per truss-cycle: the first pass walks every cached segment from 0)
 #include <cstdio>
 #include <cstring>
 #include <string>

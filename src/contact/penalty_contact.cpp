@@ -284,6 +284,67 @@ ContactSystem build_contact_system(std::vector<ContactInterface> interfaces, ind
     return sys;
 }
 
+std::vector<std::string> penalty_stability_warnings(const ContactSystem& sys, std::span<const real_t> mass,
+                                                    std::span<const index_t> rigid_body_of_node,
+                                                    std::span<const id_t> node_ids, real_t dt, real_t tssfac) {
+    std::vector<std::string> out;
+    if (!(dt > 0)) return out;
+    const real_t limit = 4 * (1 - tssfac * tssfac);
+    auto movable = [&](index_t n) { return rigid_body_of_node.empty() || rigid_body_of_node[us(n)] == k_no_index; };
+    std::vector<real_t> worst(sys.interfaces.size(), 0);
+    std::vector<index_t> worst_node(sys.interfaces.size(), k_no_index);
+    auto note = [&](std::size_t iface, index_t n, real_t k) {
+        if (!movable(n) || !(mass[us(n)] > 0)) return;
+        const real_t r = k * dt * dt / mass[us(n)];
+        if (r > worst[iface]) {
+            worst[iface] = r;
+            worst_node[iface] = n;
+        }
+    };
+    for (const ContactPass& pass : sys.passes) {
+        const PassView pv = view_of(sys, pass);
+        const ContactParameters& p = *pv.p;
+        const Surface& sl = *pv.slave;
+        const Surface& ms = *pv.master;
+        real_t k_seg_max = 0, k_node_max = 0;
+        bool node_unknown = false;
+        for (index_t s = 0; s < ms.n_segments(); ++s)
+            k_seg_max = std::max(k_seg_max, p.slsfac * pv.sf_master * ms.segment_k0[us(s)]);
+        for (index_t i = 0; i < sl.n_nodes(); ++i) {
+            const real_t kn = p.slsfac * pv.sf_slave * sl.node_k0[us(i)];
+            if (kn > 0) k_node_max = std::max(k_node_max, kn);
+            else node_unknown = true;
+        }
+        // The largest pair stiffness of a slave node (pair_stiffness's rule).
+        auto pair_max = [&](real_t k_node, real_t k_seg) {
+            if (p.penopt == 1 && k_node > 0) return std::min(k_node, k_seg);
+            if (p.penopt == 3 && k_node > 0) return k_node;
+            return k_seg;
+        };
+        for (index_t i = 0; i < sl.n_nodes(); ++i)
+            note(us(pass.iface), sl.nodes[us(i)], pair_max(p.slsfac * pv.sf_slave * sl.node_k0[us(i)], k_seg_max));
+        for (index_t s = 0; s < ms.n_segments(); ++s) {
+            const real_t k_seg = p.slsfac * pv.sf_master * ms.segment_k0[us(s)];
+            real_t k = k_seg;  // the stiffest pair this segment can get over the slave nodes
+            if (p.penopt == 1 && !node_unknown) k = std::min(k_node_max, k_seg);
+            if (p.penopt == 3) k = node_unknown ? std::max(k_node_max, k_seg) : k_node_max;
+            const SegmentNodes& seg = ms.segments[us(s)];
+            for (int c = 0; c < (seg[3] == seg[2] ? 3 : 4); ++c) note(us(pass.iface), seg[us(c)], k);
+        }
+    }
+    for (std::size_t i = 0; i < sys.interfaces.size(); ++i) {
+        if (!(worst[i] > limit)) continue;
+        const index_t n = worst_node[i];
+        out.push_back(fmt::format(
+            "contact {}: penalty stiffness k = {:.4g} on node {} (mass {:.4g}) gives k dt^2 / m = {:.3g} at the first "
+            "step, above the stability bound 4 (1 - TSSFAC^2) = {:.3g}: the contact may go unstable. Lower SFS/SFM, use "
+            "SOFT = 1, or a step about {:.2g} times smaller (TSSFAC)",
+            sys.interfaces[i].id, worst[i] * mass[us(n)] / (dt * dt), node_ids.empty() ? id_t{n} : node_ids[us(n)],
+            mass[us(n)], worst[i], limit, std::sqrt(limit / worst[i])));
+    }
+    return out;
+}
+
 void initialise_contact_state(const ContactSystem& sys, ContactState& st) {
     st = ContactState{};
     for (const ContactPass& pass : sys.passes) st.tangential.emplace_back(3 * us(view_of(sys, pass).slave->n_nodes()), 0.0);
@@ -331,7 +392,7 @@ void compute_contact_forces(const ContactSystem& sys, ContactState& st, ContactW
         const real_t* vk = &v[3 * us(sys.nodes[us(k)])];
         vmax2 = std::max(vmax2, vk[0] * vk[0] + vk[1] * vk[1] + vk[2] * vk[2]);
     }
-    std::fill(ws.force_new.begin(), ws.force_new.end(), 0.0);
+    // ws.force_new is zero here: set up so, and zeroed by the energy loop below after use.
     for (auto& r : st.resultants) r = ContactResultant{};
     st.n_active = 0;
     for (std::size_t ip = 0; ip < sys.passes.size(); ++ip) {
@@ -361,6 +422,7 @@ void compute_contact_forces(const ContactSystem& sys, ContactState& st, ContactW
             const std::size_t c = 3 * us(k) + j;
             work += 0.5 * (st.force[c] + ws.force_new[c]) * dt * v[n + j];
             f_con[n + j] += ws.force_new[c];
+            st.force[c] = 0;  // becomes ws.force_new by the swap: zero for the next call
         }
     }
     st.energy -= work;

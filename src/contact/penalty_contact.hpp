@@ -134,6 +134,21 @@ struct ContactWorkspace {
 void initialise_contact_state(const ContactSystem& sys, ContactState& st);
 void prepare_contact_workspace(const ContactSystem& sys, std::span<const real_t> x0, ContactWorkspace& ws);
 
+// Penalty stiffness against the time step (LS-DYNA does not reduce dt for penalty contact; it is
+// the user's to choose SFS/SFM, SOFT = 1 or TSSFAC). A slave node of mass m on a spring k is
+// stable when w^2 dt^2 < 4; it also carries its elements, whose frequency the step already uses to
+// (TSSFAC)^2 of that bound, so the contact part is safe below
+//   k dt^2 / m < 4 (1 - TSSFAC^2)      (0.76 for the default TSSFAC 0.9),
+// k the largest pair stiffness the node can get (PENOPT rule, SLSFAC, SFS/SFM), checked for the
+// slave nodes and (through their segments) the master nodes of every pass. Nodes of rigid bodies
+// (`rigid_body_of_node`, empty or n_nodes, k_no_index for deformable nodes) move with their body
+// and are skipped. Returns one warning per interface over the limit, naming the contact id, the
+// worst node (`node_ids`) and the TSSFAC that would make it safe. SOFT = 1 adds a stiffness of at
+// most SOFSCL/2 m / dt^2, stable by construction, so only the standard part is checked.
+std::vector<std::string> penalty_stability_warnings(const ContactSystem& sys, std::span<const real_t> mass,
+                                                    std::span<const index_t> rigid_body_of_node,
+                                                    std::span<const id_t> node_ids, real_t dt, real_t tssfac);
+
 // Phase compute_contact_forces at t(n+1): x (n_nodes x 3) at n+1, v at n+1/2, nodal mass
 // (n_nodes), dt = dt(n+1/2). Adds the contact forces to f_con (n_nodes x 3; the caller zeroes it)
 // and updates the contact energy and resultants.

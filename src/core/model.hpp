@@ -66,7 +66,32 @@ struct Material {
     MaterialLaw law;
 };
 
-enum class SectionKind { solid, beam };
+enum class SectionKind { solid, beam, shell, discrete };
+
+// *SECTION_SHELL cards as read (shells are read, not yet simulated).
+struct ShellSection {
+    real_t shrf = 1;                    // SHRF shear correction factor
+    real_t nip = 2;                     // NIP through-thickness integration points
+    real_t propt = 1;                   // PROPT
+    real_t qr_irid = 0;                 // QR/IRID quadrature rule
+    int icomp = 0;                      // ICOMP 1: angles below
+    int setyp = 1;                      // SETYP
+    std::array<real_t, 4> thickness{};  // T1..T4 [length]
+    real_t nloc = 0, marea = 0, idof = 0;
+    id_t edgset = 0;                    // EDGSET node set
+    std::vector<real_t> angles;         // ICOMP 1: B1..B(NIP) [deg]
+};
+
+// *SECTION_DISCRETE cards as read (discrete elements are read, not yet simulated).
+struct DiscreteSection {
+    int dro = 0;        // 0 translational spring/damper, 1 torsional
+    real_t kd = 0;      // dynamic magnification factor
+    real_t v0 = 0;      // test velocity
+    real_t cl = 0;      // clearance
+    real_t fd = 0;      // failure deflection
+    real_t cdl = 0;     // compressive deflection limit
+    real_t tdl = 0;     // tensile deflection limit
+};
 
 struct Section {
     id_t id = 0;
@@ -74,6 +99,13 @@ struct Section {
     int elform = 0;
     real_t area = 0;  // trusses: cross-section area A
     SourceLoc loc;
+    ShellSection shell{};        // kind shell only
+    DiscreteSection discrete{};  // kind discrete only
+};
+
+// *PART_CONTACT card 3: the part's contact parameters (read, not yet simulated).
+struct PartContactCard {
+    real_t fs = 0, fd = 0, dc = 0, vc = 0, optt = 0, sft = 0, ssf = 0;
 };
 
 struct Part {
@@ -87,6 +119,10 @@ struct Part {
     real_t hourglass_qm = 0.1;   // QM
     real_t bulk_q1 = -1;         // *HOURGLASS Q1/Q2 override of *CONTROL_BULK_VISCOSITY (< 0: none)
     real_t bulk_q2 = -1;
+    // Read, not yet simulated: *PART_AVERAGED, *PART_CONTACT.
+    bool averaged = false;
+    bool has_contact_card = false;
+    PartContactCard contact{};
 };
 
 // Elements of one part: one element type, one section, one material.
@@ -137,6 +173,9 @@ struct ControlSettings {
     index_t dt_max_curve = k_no_index;  // LCTM
     real_t bulk_q1 = 1.5;            // *CONTROL_BULK_VISCOSITY Q1 (quadratic)
     real_t bulk_q2 = 0.06;           // Q2 (linear)
+    // *CONTROL_UNITS LENGTH TIME MASS TEMP as written (e.g. "mm" "ms" "kg"); empty without the
+    // card. Names only: nothing is converted; the output labels axes with them.
+    std::string unit_length, unit_time, unit_mass, unit_temperature;
 };
 
 // One *DATABASE_<file> request: interval 0 = not requested.
@@ -153,6 +192,69 @@ struct OutputRequests {
     std::vector<index_t> history_nodes;     // nodout
     std::vector<id_t> history_beams;        // elout (deck ids; resolved by the output layer)
     std::vector<id_t> history_solids;       // elout
+};
+
+// ---- Read, not yet simulated (myodyn run refuses them; io/keywords.cpp's table says which) ----
+
+// *ELEMENT_SHELL(_THICKNESS): 3- and 4-node shells; a triangle repeats N3 as N4.
+struct ShellElements {
+    std::vector<id_t> ids;          // (n) deck ids
+    std::vector<index_t> part;      // (n) index into Model::parts
+    std::vector<index_t> nodes;     // (n x 4) node indices
+    std::vector<real_t> thickness;  // (n x 4) _THICKNESS THIC1..4 [length]; 0: the section's
+    std::vector<real_t> beta;       // (n) _THICKNESS BETA material angle [deg]
+    index_t size() const { return static_cast<index_t>(ids.size()); }
+};
+
+// *ELEMENT_DISCRETE: springs and dampers between two nodes.
+struct DiscreteElements {
+    std::vector<id_t> ids;          // (n) deck ids
+    std::vector<index_t> part;      // (n) index into Model::parts
+    std::vector<index_t> nodes;     // (n x 2) N1 N2; N2 k_no_index: tied to ground (N2 = 0)
+    std::vector<id_t> vid;          // (n) orientation (*DEFINE_SD_ORIENTATION id), 0: along N1-N2
+    std::vector<real_t> scale;      // (n) S force scale factor
+    std::vector<int> pf;            // (n) PF print flag
+    std::vector<real_t> offset;     // (n) OFFSET initial offset [length]
+    index_t size() const { return static_cast<index_t>(ids.size()); }
+};
+
+// *SET_SHELL_LIST(_GENERATE), *SET_SOLID(_GENERATE): element deck ids.
+struct ElementSet {
+    id_t id = 0;
+    std::vector<id_t> elements;
+    SourceLoc loc;
+};
+
+// *CONTROL_SOLID card 1 (card 2 PM1..PM10 kept as written).
+struct ControlSolid {
+    bool given = false;
+    int esort = 0, fmatrx = 0, niptets = 4, swlocl = 1, psfail = 0;
+    real_t t10jtol = 0;
+    int icoh = 0, tet13k = 0;
+    std::array<int, 10> pm{};
+};
+
+// *CONTROL_ENERGY (1: not computed, 2: computed and in the energy balance).
+struct ControlEnergy {
+    bool given = false;
+    int hgen = 1, rwen = 2, slnten = 1, rylen = 1, irgen = 2, maten = 1, drlen = 1, disen = 1;
+};
+
+// *CONTROL_DAMPING (LS-DYNA's older name of *CONTROL_DYNAMIC_RELAXATION); 0: LS-DYNA's default.
+struct ControlDamping {
+    bool given = false;
+    int nrcyck = 250;
+    real_t drtol = 0.001, drfctr = 0.995, drterm = 0, tssfdr = 0;
+    int irelal = 0;
+    real_t edttl = 0.04;
+    int idrflg = 0;
+};
+
+// *DAMPING_GLOBAL: mass-weighted nodal damping.
+struct GlobalDamping {
+    index_t curve = k_no_index;          // LCID (damping vs time); k_no_index: constant VALDMP
+    real_t valdmp = 0;                   // VALDMP [1/time]
+    std::array<real_t, 6> scale{};       // STX STY STZ SRX SRY SRZ
 };
 
 // A compiled expression or function body (*PARAMETER_EXPRESSION, *DEFINE_CURVE_FUNCTION,
@@ -269,6 +371,15 @@ struct Model {
     std::vector<Function> functions;
     std::vector<TabulatedFunction> tabulated_functions;
     std::vector<CurveFunction> curve_functions;
+
+    // Read, not yet simulated (see above).
+    ShellElements shells;
+    DiscreteElements discretes;
+    std::vector<ElementSet> shell_sets, solid_sets;
+    ControlSolid control_solid;
+    ControlEnergy control_energy;
+    ControlDamping control_damping;
+    std::vector<GlobalDamping> global_damping;
 
     index_t n_nodes() const { return static_cast<index_t>(node_ids.size()); }
     index_t n_elements() const;

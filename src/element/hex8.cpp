@@ -26,6 +26,19 @@ void gather_reference(const real_t* x0, const index_t* conn, real_t X[8][3]) {
         for (int j = 0; j < 3; ++j) X[a][j] = x0[3 * us(conn[a]) + us(j)];
 }
 
+// Reference terms of the total-Lagrangian ELFORM 1 kernel (k_hex_cache reals): the volume
+// derivatives G0[k] = dV0/dc0_(k+1) (6 x 3; B0_a = 1/8 sum_k s_ka G0_k) and the hourglass
+// coefficients h_alpha = c0_(4+alpha) (4 x 3; gamma0_alpha,a = Gamma_alpha,a - 8 h_alpha . B0_a / V0).
+void hex_reference_terms(const real_t X[8][3], real_t* out) {
+    real_t c0[8][3], G0[6][3];
+    hex_coefficients(X, c0);
+    hex_volume_derivatives(c0, G0);
+    for (int k = 0; k < 6; ++k)
+        for (int j = 0; j < 3; ++j) out[3 * k + j] = G0[k][j];
+    for (int al = 0; al < 4; ++al)
+        for (int j = 0; j < 3; ++j) out[18 + 3 * al + j] = c0[4 + al][j];
+}
+
 void zero_corners(real_t* f) {
     for (int k = 0; k < 24; ++k) f[k] = 0;
 }
@@ -89,6 +102,19 @@ real_t hourglass_stiffness(const HourglassControl& hg, real_t shear, real_t volu
     return (7.0 / 216.0) * hg.qm * shear * bb / volume;
 }
 
+// Stiffness coefficient k = (7/216) QM G V sum_a |b_a|^2 from the dV/dc_k: sum_a |B_a|^2 =
+// 1/8 sum_k |G_k|^2 (the s_k are orthogonal with sum_a s_ka s_la = 8 delta_kl).
+real_t hourglass_stiffness_g(const HourglassControl& hg, real_t shear, real_t volume, const real_t G[6][3]) {
+    real_t gg = 0;
+    for (int k = 0; k < 6; ++k) gg += G[k][0] * G[k][0] + G[k][1] * G[k][1] + G[k][2] * G[k][2];
+    return (7.0 / 216.0) * hg.qm * shear * (0.125 * gg) / volume;
+}
+
+// y = A x for a 3 x 3 A.
+inline void mat_vec(const real_t A[3][3], const real_t x[3], real_t y[3]) {
+    for (int i = 0; i < 3; ++i) y[i] = A[i][0] * x[0] + A[i][1] * x[1] + A[i][2] * x[2];
+}
+
 }  // namespace
 
 real_t hex8_characteristic_length(const real_t p[8][3]) {
@@ -137,16 +163,9 @@ std::vector<real_t> hex8_reference_volumes(const Model& model, const ElementBloc
 std::vector<real_t> hex8_reference_cache(const Model& model, const ElementBlock& block) {
     std::vector<real_t> out(k_hex_cache * us(block.n_elements));
     for (index_t e = 0; e < block.n_elements; ++e) {
-        real_t X[8][3], c0[8][3], B0[8][3], g0[4][8];
+        real_t X[8][3];
         gather_reference(model.x0.data(), &block.nodes[8 * us(e)], X);
-        hex_coefficients(X, c0);
-        const real_t vol0 = hex_uniform_gradient(c0, B0);
-        hex_hourglass_vectors(c0, B0, vol0, g0);
-        real_t* r0 = out.data() + k_hex_cache * us(e);
-        for (int a = 0; a < 8; ++a)
-            for (int j = 0; j < 3; ++j) r0[3 * a + j] = B0[a][j];
-        for (int al = 0; al < 4; ++al)
-            for (int a = 0; a < 8; ++a) r0[24 + 8 * al + a] = g0[al][a];
+        hex_reference_terms(X, out.data() + k_hex_cache * us(e));
     }
     return out;
 }
@@ -243,49 +262,79 @@ HexRangeResult hex8_elastic_forces(const ElementBlock& block, const material::El
     return r;
 }
 
+// Total-Lagrangian ELFORM 1, written in the polynomial basis of the trilinear map (hexa_geometry.hpp):
+// with the coefficients c_k of x(n+1), cv_k of v(n+1/2) and the reference terms G0_k, h_alpha
+// (hex_reference_terms), every sum over the 8 corners becomes a sum over the 6 (or 8) basis vectors:
+//   F = sum_a x_a (x) b0_a = sum_k c_k (x) G0_k / V0                      (k = 1..6)
+//   V(n+1/2) L(n+1/2) = sum_a v_a (x) Bm_a = sum_k cv_k (x) Gm_k           (Gm at c - dt/2 cv)
+//   q_alpha = sum_a x_a gamma0_alpha,a = 8 (c_(4+alpha) - F h_alpha)      (qdot alike with cv, Fdot)
+//   f_a = T B0_a - q B_a + sum_alpha Q_alpha gamma0_alpha,a = 1/8 sum_k s_ka W_k with
+//   W_k = (T - 8/V0 sum_alpha Q_alpha (x) h_alpha) G0_k - q G_k (k = 1..6), W_(4+alpha) += 8 Q_alpha,
+// T = sigma cof(F) (so that T B0_a = V0 P b0_a); the viscous forms (IHQ 1-3) use the current
+// configuration the same way. Mathematically the formulation of hex8.hpp; the corner sums are
+// only reassociated (round-off).
 template <class Law>
 HexRangeResult hex8_hyperelastic_forces(const ElementBlock& block, const Law& law, const HourglassControl& hg,
                                         BlockState& bs, const HexArrays& arrays, const StepInput& in, index_t e0,
                                         index_t e1, real_t* corner_force, real_t* elem_dt) {
     HexRangeResult r;
-    const real_t dt = in.dt;
+    const real_t dt = in.dt, half_dt = 0.5 * dt;
     const std::size_t hs = static_cast<std::size_t>(law.history_size());
     const real_t* cache =
         bs.grad0.size() == k_hex_cache * us(block.n_elements) && block.n_elements > 0 ? bs.grad0.data() : nullptr;
+    const bool stiffness = hg.stiffness(), orthogonal = hg.orthogonal();
+    const real_t mu_v = material::viscous_damping_coefficient(law);  // *MAT_181 MU, else 0
+    const real_t* x = in.x;
+    const real_t* v = in.v;
     for (index_t e = e0; e < e1; ++e) {
         const std::size_t ue = us(e);
         const index_t* conn = &block.nodes[8 * ue];
         real_t* f = corner_force + 24 * ue;
-        real_t p[8][3], vel[8][3], pm[8][3];
-        hex_gather(conn, in.x, in.v, dt, p, vel, pm);
-
-        // Reference uniform gradient b0 = B0 / V0 and FB vectors gamma0: from the set-up cache
-        // (hex8_reference_cache, the same arithmetic) or computed here.
-        real_t B0[8][3], g0[4][8], vol0;
+        real_t p[8][3], vel[8][3];
+        for (int a = 0; a < 8; ++a) {
+            const real_t* xa = x + 3 * us(conn[a]);
+            const real_t* va = v + 3 * us(conn[a]);
+            for (int j = 0; j < 3; ++j) {
+                p[a][j] = xa[j];
+                vel[a][j] = va[j];
+            }
+        }
+        // Reference terms: from the set-up cache or computed here (the same function either way).
+        real_t ref[k_hex_cache];
+        real_t vol0;
         if (cache != nullptr) {
             const real_t* r0 = cache + k_hex_cache * ue;
-            for (int a = 0; a < 8; ++a)
-                for (int j = 0; j < 3; ++j) B0[a][j] = r0[3 * a + j];
-            for (int al = 0; al < 4; ++al)
-                for (int a = 0; a < 8; ++a) g0[al][a] = r0[24 + 8 * al + a];
+            for (std::size_t k = 0; k < k_hex_cache; ++k) ref[k] = r0[k];
             vol0 = bs.reference[ue];
         } else {
-            real_t X[8][3], c0[8][3];
+            real_t X[8][3], c0[8][3], B0[8][3];
             gather_reference(arrays.x0, conn, X);
+            hex_reference_terms(X, ref);
             hex_coefficients(X, c0);
             vol0 = hex_uniform_gradient(c0, B0);
-            hex_hourglass_vectors(c0, B0, vol0, g0);
         }
-        // F = sum_a x_a (x) b0_a (the volume average of the deformation gradient).
-        real_t F[9] = {};
-        for (int a = 0; a < 8; ++a)
-            for (int i = 0; i < 3; ++i)
-                for (int j = 0; j < 3; ++j) F[3 * i + j] += p[a][i] * B0[a][j];
-        for (real_t& x : F) x /= vol0;
+        const real_t(*G0)[3] = reinterpret_cast<const real_t(*)[3]>(ref);       // (6 x 3)
+        const real_t(*h0)[3] = reinterpret_cast<const real_t(*)[3]>(ref + 18);  // (4 x 3)
+        const real_t inv_vol0 = 1.0 / vol0;
 
-        real_t c[8][3], B[8][3];
+        real_t c[8][3], cv[8][3];
         hex_coefficients(p, c);
-        const real_t vol = hex_uniform_gradient(c, B);
+        hex_coefficients(vel, cv);
+        // F = sum_k c_k (x) G0_k / V0 and Fdot = sum_k cv_k (x) G0_k / V0 (the volume averages).
+        real_t F[9], Fd[9];
+        for (int i = 0; i < 3; ++i)
+            for (int j = 0; j < 3; ++j) {
+                real_t a = 0, b = 0;
+                for (int k = 0; k < 6; ++k) {
+                    a += c[k + 1][i] * G0[k][j];
+                    b += cv[k + 1][i] * G0[k][j];
+                }
+                F[3 * i + j] = a * inv_vol0;
+                Fd[3 * i + j] = b * inv_vol0;
+            }
+
+        real_t G[6][3];
+        const real_t vol = hex_volume_derivatives(c, G);
         if (!(vol > 0) || !std::isfinite(vol)) {
             fail_element(r, std::isfinite(vol) ? Failure::negative_volume : Failure::not_finite, e, vol, f, elem_dt);
             continue;
@@ -299,58 +348,101 @@ HexRangeResult hex8_hyperelastic_forces(const ElementBlock& block, const Law& la
             continue;
         }
 
-        // Rates on the mid-step geometry for the work and the bulk viscosity.
-        real_t cm[8][3], Bm[8][3];
-        hex_coefficients(pm, cm);
-        const real_t vol_mid = hex_uniform_gradient(cm, Bm);
-        real_t L[3][3] = {};
-        for (int a = 0; a < 8; ++a)
-            for (int i = 0; i < 3; ++i)
-                for (int j = 0; j < 3; ++j) L[i][j] += vel[a][i] * Bm[a][j] / vol_mid;
-        real_t de[6], w[3];
-        rate_increments(L, dt, de, w);
+        // Rates on the mid-step geometry: M = V(n+1/2) L = sum_k cv_k (x) Gm_k; the work
+        // V(n+1/2) sigma : dt sym(L) = sigma : dt sym(M) needs no division.
+        real_t cm[8][3], Gm[6][3];
+        for (int k = 0; k < 8; ++k)
+            for (int j = 0; j < 3; ++j) cm[k][j] = c[k][j] - half_dt * cv[k][j];
+        const real_t vol_mid = hex_volume_derivatives(cm, Gm);
+        real_t M[3][3];
+        for (int i = 0; i < 3; ++i)
+            for (int j = 0; j < 3; ++j) {
+                real_t a = 0;
+                for (int k = 0; k < 6; ++k) a += cv[k + 1][i] * Gm[k][j];
+                M[i][j] = a;
+            }
+        real_t dev[6], w_unused[3];  // dev = V(n+1/2) dt sym(L)
+        rate_increments(M, dt, dev, w_unused);
+        const real_t tr_m = M[0][0] + M[1][1] + M[2][2];
 
         const real_t rho = law.density * bs.reference[ue] / vol;
         const real_t cs = std::sqrt(std::max(pr.wave_modulus, 0.0) / rho);
         const real_t len = vol / hex_max_face_area(p);
-        const real_t tr_rate = dt > 0 ? (de[0] + de[1] + de[2]) / dt : 0.0;
-        const BulkViscosity bv = solid_bulk_viscosity(rho, cs, vol, len, tr_rate, in.bulk_q1, in.bulk_q2);
+        const real_t tr_rate = dt > 0 ? tr_m / vol_mid : 0.0;
+        const BulkViscosity bv = solid_bulk_viscosity(rho, cs, vol, len, tr_rate, in.bulk_q1, in.bulk_q2, mu_v);
         elem_dt[ue] = bv.dt;
-        r.internal_work += vol_mid * trapezoid_work(s_old, s, de);
-        r.damping_work += -0.5 * (bs.bulk_q[ue] + bv.q) * (de[0] + de[1] + de[2]) * vol_mid;
+        r.internal_work += trapezoid_work(s_old, s, dev);
+        // Viscous damping sv = MU rho c L D with D = dev / (dt V(n+1/2)); dissipation sv : dev.
+        real_t sv[6] = {0, 0, 0, 0, 0, 0};
+        if (mu_v > 0 && dt > 0) r.damping_work += solid_viscous_stress(mu_v, rho, cs, len, dt * vol_mid, dev, sv);
+        r.damping_work += -0.5 * (bs.bulk_q[ue] + bv.q) * dt * tr_m;
         bs.bulk_q[ue] = bv.q;
 
-        // f_a = V0 P b0_a = sigma cof(F) B0_a (P = J sigma F^-T, J F^-T = cof F): dPi/dx_a exactly.
+        // T = sigma cof(F): T B0_a = V0 P b0_a, the exact derivative of V0 W(F) (P = J sigma F^-T).
         const real_t cof[3][3] = {{F[4] * F[8] - F[5] * F[7], F[5] * F[6] - F[3] * F[8], F[3] * F[7] - F[4] * F[6]},
                                   {F[2] * F[7] - F[1] * F[8], F[0] * F[8] - F[2] * F[6], F[1] * F[6] - F[0] * F[7]},
                                   {F[1] * F[5] - F[2] * F[4], F[2] * F[3] - F[0] * F[5], F[0] * F[4] - F[1] * F[3]}};
-        real_t Bs[8][3];
-        for (int a = 0; a < 8; ++a)
-            for (int i = 0; i < 3; ++i) Bs[a][i] = cof[i][0] * B0[a][0] + cof[i][1] * B0[a][1] + cof[i][2] * B0[a][2];
-        zero_corners(f);
-        add_stress_forces(s, Bs, f);
-        const real_t qv[6] = {-bv.q, -bv.q, -bv.q, 0, 0, 0};
-        add_stress_forces(qv, B, f);
+        const real_t S[3][3] = {{s[0], s[3], s[5]}, {s[3], s[1], s[4]}, {s[5], s[4], s[2]}};
+        real_t T[3][3];
+        for (int i = 0; i < 3; ++i)
+            for (int j = 0; j < 3; ++j) T[i][j] = S[i][0] * cof[0][j] + S[i][1] * cof[1][j] + S[i][2] * cof[2][j];
+        // -(Qc) multiplies the current G_k: bulk viscosity q I minus the viscous damping stress.
+        real_t Qc[3][3] = {{bv.q - sv[0], -sv[3], -sv[5]}, {-sv[3], bv.q - sv[1], -sv[4]}, {-sv[5], -sv[4], bv.q - sv[2]}};
+        real_t W[8][3] = {};
 
-        if (hg.stiffness()) {
-            // Total form: Q = k q, q_alpha = sum_a x_a g0_alpha,a (= sum_a u_a g0: g0 is orthogonal to
-            // X); energy 1/2 k |q|^2, its change over the step k (q - dq/2) . dq exactly.
-            real_t qd[4][3], Q[4][3];
-            hourglass_rates(p, g0, Q);
-            hourglass_rates(vel, g0, qd);
-            const real_t k = hourglass_stiffness(hg, law.shear, vol0, B0);
-            for (int al = 0; al < 4; ++al)
+        if (stiffness) {
+            // Total form: Q = k q, q_alpha = sum_a x_a gamma0_alpha,a = 8 (c_(4+alpha) - F h_alpha);
+            // energy 1/2 k |q|^2, its change over the step k (q - dq/2) . dq exactly.
+            const real_t kh = hourglass_stiffness_g(hg, law.shear, vol0, G0);
+            for (int al = 0; al < 4; ++al) {
+                real_t fh[3], fdh[3];
                 for (int i = 0; i < 3; ++i) {
-                    const real_t dq = dt * qd[al][i];
-                    r.hourglass_work += k * (Q[al][i] - 0.5 * dq) * dq;
-                    Q[al][i] *= k;
+                    fh[i] = F[3 * i] * h0[al][0] + F[3 * i + 1] * h0[al][1] + F[3 * i + 2] * h0[al][2];
+                    fdh[i] = Fd[3 * i] * h0[al][0] + Fd[3 * i + 1] * h0[al][1] + Fd[3 * i + 2] * h0[al][2];
                 }
-            add_hourglass_forces(Q, g0, f);
+                for (int i = 0; i < 3; ++i) {
+                    const real_t q = 8 * (c[4 + al][i] - fh[i]);
+                    const real_t dq = dt * 8 * (cv[4 + al][i] - fdh[i]);
+                    r.hourglass_work += kh * (q - 0.5 * dq) * dq;
+                    const real_t Q = kh * q;
+                    W[4 + al][i] += 8 * Q;
+                    for (int j = 0; j < 3; ++j) T[i][j] -= 8 * inv_vol0 * Q * h0[al][j];
+                }
+            }
         } else {
-            real_t g[4][8];
-            hourglass_shape(hg, c, B, vol, g);
-            r.hourglass_work += add_viscous_hourglass(hg, rho, cs, vol, dt, vel, g, f);
+            // Viscous: Q = a_h qdot with qdot_alpha = sum_a v_a g_alpha,a on the current
+            // configuration, g = Gamma (IHQ 1) or gamma = Gamma - 8 (c_(4+alpha) . B_a) / V (IHQ 2, 3):
+            // qdot_alpha = 8 (cv_(4+alpha) - N c_(4+alpha) / V), N = sum_k cv_k (x) G_k = sum_a v_a (x) B_a.
+            real_t N[3][3] = {};
+            if (orthogonal)
+                for (int i = 0; i < 3; ++i)
+                    for (int j = 0; j < 3; ++j)
+                        for (int k = 0; k < 6; ++k) N[i][j] += cv[k + 1][i] * G[k][j];
+            const real_t inv_vol = 1.0 / vol;
+            const real_t ah = 0.25 * hg.qm * rho * cs * std::cbrt(vol * vol);
+            real_t q2 = 0;
+            for (int al = 0; al < 4; ++al) {
+                real_t nh[3] = {0, 0, 0};
+                if (orthogonal) mat_vec(N, c[4 + al], nh);
+                for (int i = 0; i < 3; ++i) {
+                    const real_t qd = 8 * (cv[4 + al][i] - nh[i] * inv_vol);
+                    q2 += qd * qd;
+                    const real_t Q = ah * qd;
+                    W[4 + al][i] += 8 * Q;
+                    if (orthogonal)
+                        for (int j = 0; j < 3; ++j) Qc[i][j] += 8 * inv_vol * Q * c[4 + al][j];
+                }
+            }
+            r.hourglass_work += ah * q2 * dt;
         }
+        for (int k = 0; k < 6; ++k) {
+            real_t a[3], b[3];
+            mat_vec(T, G0[k], a);
+            mat_vec(Qc, G[k], b);
+            for (int i = 0; i < 3; ++i) W[k + 1][i] += a[i] - b[i];
+        }
+        zero_corners(f);
+        hex_add_synthesis(W, f);
         r.dt_min = std::min(r.dt_min, elem_dt[ue]);
     }
     return r;

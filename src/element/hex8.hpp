@@ -72,10 +72,12 @@ std::vector<real_t> hex8_reference_volumes(const Model& model, const ElementBloc
 void hex8_shape(const real_t X[8][3], real_t& volume, real_t& det_min);
 
 // Total-Lagrangian ELFORM 1 set-up cache (n_elements x k_hex_cache): per element the reference
-// B0 = dV0/dX_a (8 x 3) and FB hourglass vectors gamma0 (4 x 8). The solver keeps it in
-// BlockState::grad0; hex8_hyperelastic_forces uses it when its size fits and otherwise computes
-// the same values from arrays.x0 (bit-identical results either way).
-inline constexpr std::size_t k_hex_cache = 56;
+// volume derivatives G0_k = dV0/dc0_k (6 x 3, k = 1..6, in the polynomial basis of the trilinear
+// map: B0_a = 1/8 sum_k s_ka G0_k) and the hourglass coefficients h_alpha = c0_(4+alpha) (4 x 3:
+// gamma0_alpha,a = Gamma_alpha,a - 8 h_alpha . B0_a / V0). The solver keeps it in BlockState::grad0;
+// hex8_hyperelastic_forces uses it when its size fits and otherwise computes the same values from
+// arrays.x0 (bit-identical results either way).
+inline constexpr std::size_t k_hex_cache = 30;
 std::vector<real_t> hex8_reference_cache(const Model& model, const ElementBlock& block);
 
 // Lumped mass rho V / 8 added to each corner node (a collapsed node gets both corners' share).

@@ -14,6 +14,7 @@
 #include "element/hex8.hpp"
 #include "element/hexa_geometry.hpp"
 #include "element/tet4_geometry.hpp"
+#include "material/fast_cbrt.hpp"
 #include "material/hyperelastic_rubber.hpp"
 #include "material/mooney_rivlin.hpp"
 #include "material/ogden.hpp"
@@ -141,6 +142,7 @@ RangeResult hex8sri_hyperelastic_forces(const ElementBlock& block, const Law& la
     const real_t dt = in.dt;
     const GaussTable& gt = gauss();
     const std::size_t hs = static_cast<std::size_t>(law.history_size());
+    const real_t mu_v = material::viscous_damping_coefficient(law);  // *MAT_181 MU, else 0
     for (index_t e = e0; e < e1; ++e) {
         const std::size_t ue = us(e);
         const index_t* conn = &block.nodes[8 * ue];
@@ -155,6 +157,15 @@ RangeResult hex8sri_hyperelastic_forces(const ElementBlock& block, const Law& la
         real_t tr_bar = 0;
         for (int a = 0; a < 8; ++a) tr_bar += vel[a][0] * B[a][0] + vel[a][1] * B[a][1] + vel[a][2] * B[a][2];
         tr_bar /= vol_mid;
+        // Element-mean strain increment dt sym(Lbar), for the viscous damping (*MAT_181 MU) only.
+        real_t de_bar[6] = {0, 0, 0, 0, 0, 0};
+        if (mu_v > 0 && dt > 0) {
+            real_t Lb[3][3] = {}, w_unused[3];
+            for (int a = 0; a < 8; ++a)
+                for (int i = 0; i < 3; ++i)
+                    for (int j = 0; j < 3; ++j) Lb[i][j] += vel[a][i] * B[a][j] / vol_mid;
+            rate_increments(Lb, dt, de_bar, w_unused);
+        }
         hex_coefficients(p, c);
         const real_t vol = hex_uniform_gradient(c, B);
         if (!(vol > 0) || !std::isfinite(vol)) {
@@ -185,7 +196,7 @@ RangeResult hex8sri_hyperelastic_forces(const ElementBlock& block, const Law& la
                 break;
             }
             // F~ = (Jbar / J_q)^(1/3) F_q: the point keeps its distortion and takes the element's volume.
-            const real_t scale = std::cbrt(jbar / jq);
+            const real_t scale = material::cbrt_positive(jbar / jq);
             real_t Ft[9];
             for (int k = 0; k < 9; ++k) Ft[k] = scale * F[k];
             real_t st[6];
@@ -199,9 +210,10 @@ RangeResult hex8sri_hyperelastic_forces(const ElementBlock& block, const Law& la
             wave = std::max(wave, pr.wave_modulus);
             // Deviatoric forces detJ0 Jbar dev(sigma~) (cof F / J_q) g0_a, i.e. detJ_q^eff g_a,q.
             real_t g[8][3];
+            const real_t inv_jq = 1.0 / jq;
             for (int a = 0; a < 8; ++a)
                 for (int i = 0; i < 3; ++i)
-                    g[a][i] = (cof[i][0] * g0[a][0] + cof[i][1] * g0[a][1] + cof[i][2] * g0[a][2]) / jq;
+                    g[a][i] = (cof[i][0] * g0[a][0] + cof[i][1] * g0[a][1] + cof[i][2] * g0[a][2]) * inv_jq;
             const real_t weight = det0 * jbar;  // the current volume the point stands for under F-bar
             const real_t pq = add_deviatoric_forces(st, weight, g, f);
             psum += det0 * pq;
@@ -236,11 +248,13 @@ RangeResult hex8sri_hyperelastic_forces(const ElementBlock& block, const Law& la
         const real_t rho = law.density * vol0 / vol;
         const real_t cs = std::sqrt(std::max(wave, 0.0) / rho);
         const real_t len = vol / hex_max_face_area(p);
-        const BulkViscosity bv = solid_bulk_viscosity(rho, cs, vol, len, tr_bar, in.bulk_q1, in.bulk_q2);
+        const BulkViscosity bv = solid_bulk_viscosity(rho, cs, vol, len, tr_bar, in.bulk_q1, in.bulk_q2, mu_v);
         elem_dt[ue] = bv.dt;
         r.damping_work += -0.5 * (bs.bulk_q[ue] + bv.q) * tr_bar * dt * vol_mid;
         bs.bulk_q[ue] = bv.q;
-        const real_t sv[6] = {pbar - bv.q, pbar - bv.q, pbar - bv.q, 0, 0, 0};
+        real_t sd[6] = {0, 0, 0, 0, 0, 0};  // viscous damping MU rho c L Dbar, on the element mean rate
+        if (mu_v > 0 && dt > 0) r.damping_work += vol_mid * solid_viscous_stress(mu_v, rho, cs, len, dt, de_bar, sd);
+        const real_t sv[6] = {pbar - bv.q + sd[0], pbar - bv.q + sd[1], pbar - bv.q + sd[2], sd[3], sd[4], sd[5]};
         add_stress_forces(sv, B, f);
         real_t total = 0;
         for (real_t x : wq) total += x;

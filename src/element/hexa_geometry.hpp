@@ -20,6 +20,7 @@
 #include <cstddef>
 
 #include "core/types.hpp"
+#include "material/fast_cbrt.hpp"
 
 namespace myodyn::element {
 
@@ -45,28 +46,53 @@ inline void hex_cross(const real_t a[3], const real_t b[3], real_t c[3]) {
 
 inline real_t hex_dot(const real_t a[3], const real_t b[3]) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
-// Polynomial coefficients c[k][i] of the trilinear map (k = 0..7, i = x y z).
+// Polynomial coefficients c[k][i] of the trilinear map (k = 0..7, i = x y z): the 8-point
+// Walsh-Hadamard transform of the corner values, in three butterfly stages (zeta, eta, xi pairs;
+// 24 additions per component instead of 56).
 inline void hex_coefficients(const real_t p[8][3], real_t c[8][3]) {
     for (int i = 0; i < 3; ++i) {
-        real_t s[8] = {0, 0, 0, 0, 0, 0, 0, 0};
-        for (int a = 0; a < 8; ++a) {
-            const real_t x = p[a][i];
-            const real_t xi = k_hex_xi[a], et = k_hex_eta[a], ze = k_hex_zeta[a];
-            s[0] += x;
-            s[1] += xi * x;
-            s[2] += et * x;
-            s[3] += ze * x;
-            s[4] += xi * et * x;
-            s[5] += et * ze * x;
-            s[6] += ze * xi * x;
-            s[7] += xi * et * ze * x;
+        real_t s[4], d[4];  // zeta stage: bottom + top, top - bottom (nodes a, a + 4)
+        for (int a = 0; a < 4; ++a) {
+            s[a] = p[a][i] + p[a + 4][i];
+            d[a] = p[a + 4][i] - p[a][i];
         }
-        for (int k = 0; k < 8; ++k) c[k][i] = 0.125 * s[k];
+        // eta stage: nodes 0, 1 have eta = -1, their partners 3, 2 (same xi) eta = +1.
+        const real_t ss0 = s[0] + s[3], ss1 = s[1] + s[2], se0 = s[3] - s[0], se1 = s[2] - s[1];
+        const real_t ds0 = d[0] + d[3], ds1 = d[1] + d[2], de0 = d[3] - d[0], de1 = d[2] - d[1];
+        // xi stage: index 0 has xi = -1, index 1 xi = +1.
+        c[0][i] = 0.125 * (ss0 + ss1);
+        c[1][i] = 0.125 * (ss1 - ss0);
+        c[2][i] = 0.125 * (se0 + se1);
+        c[3][i] = 0.125 * (ds0 + ds1);
+        c[4][i] = 0.125 * (se1 - se0);
+        c[5][i] = 0.125 * (de0 + de1);
+        c[6][i] = 0.125 * (ds1 - ds0);
+        c[7][i] = 0.125 * (de1 - de0);
     }
 }
 
-// Exact volume and uniform gradient B[a][i] = dV/dx_ai (Flanagan-Belytschko), from the coefficients.
-inline real_t hex_uniform_gradient(const real_t c[8][3], real_t B[8][3]) {
+// The inverse map: f_a += 1/8 sum_k s_ka w_k for the 8 polynomial-basis vectors w (k = 0..7), i.e.
+// the corner values of a field given in the basis (1, xi, eta, zeta, xi eta, eta zeta, zeta xi,
+// xi eta zeta) up to the factor 1/8. f is (8 x 3), row a = node a.
+inline void hex_add_synthesis(const real_t w[8][3], real_t* f) {
+    for (int i = 0; i < 3; ++i) {
+        // In-plane part A = w0 + xi w1 + eta w2 + xi eta w4 and the zeta part
+        // Z = w3 + xi w6 + eta w5 + xi eta w7 at the face nodes 0 (-,-) 1 (+,-) 2 (+,+) 3 (-,+).
+        const real_t pm = w[0][i] - w[2][i], qm = w[1][i] - w[4][i];
+        const real_t pp = w[0][i] + w[2][i], qp = w[1][i] + w[4][i];
+        const real_t zpm = w[3][i] - w[5][i], zqm = w[6][i] - w[7][i];
+        const real_t zpp = w[3][i] + w[5][i], zqp = w[6][i] + w[7][i];
+        const real_t A[4] = {pm - qm, pm + qm, pp + qp, pp - qp};
+        const real_t Z[4] = {zpm - zqm, zpm + zqm, zpp + zqp, zpp - zqp};
+        for (int a = 0; a < 4; ++a) {
+            f[3 * a + i] += 0.125 * (A[a] - Z[a]);
+            f[3 * (a + 4) + i] += 0.125 * (A[a] + Z[a]);
+        }
+    }
+}
+
+// Exact volume and its derivatives G[k - 1] = dV/dc_k (k = 1..6; V depends on neither c0 nor c7).
+inline real_t hex_volume_derivatives(const real_t c[8][3], real_t G[6][3]) {
     real_t c23[3], c31[3], c12[3], c46[3], c45[3], c56[3], c61[3], c52[3], c24[3], c63[3], c14[3], c35[3];
     hex_cross(c[2], c[3], c23);
     hex_cross(c[3], c[1], c31);
@@ -81,22 +107,26 @@ inline real_t hex_uniform_gradient(const real_t c[8][3], real_t B[8][3]) {
     hex_cross(c[1], c[4], c14);
     hex_cross(c[3], c[5], c35);
     constexpr real_t t = 8.0 / 3.0;
-    real_t G[7][3];  // dV/dc_k, k = 1..6 (G[0] unused: V does not depend on c0 or c7)
     for (int i = 0; i < 3; ++i) {
-        G[1][i] = 8 * c23[i] + t * c46[i];
-        G[2][i] = 8 * c31[i] - t * c45[i];
-        G[3][i] = 8 * c12[i] - t * c56[i];
-        G[4][i] = t * (c61[i] - c52[i]);
-        G[5][i] = -t * (c24[i] + c63[i]);
-        G[6][i] = t * (c14[i] - c35[i]);
-    }
-    for (int a = 0; a < 8; ++a) {
-        const real_t xi = k_hex_xi[a], et = k_hex_eta[a], ze = k_hex_zeta[a];
-        for (int i = 0; i < 3; ++i)
-            B[a][i] = 0.125 * (xi * G[1][i] + et * G[2][i] + ze * G[3][i] + xi * et * G[4][i] + et * ze * G[5][i] +
-                               ze * xi * G[6][i]);
+        G[0][i] = 8 * c23[i] + t * c46[i];
+        G[1][i] = 8 * c31[i] - t * c45[i];
+        G[2][i] = 8 * c12[i] - t * c56[i];
+        G[3][i] = t * (c61[i] - c52[i]);
+        G[4][i] = -t * (c24[i] + c63[i]);
+        G[5][i] = t * (c14[i] - c35[i]);
     }
     return 8 * hex_dot(c[1], c23) + t * (hex_dot(c[1], c46) - hex_dot(c[2], c45) - hex_dot(c[3], c56));
+}
+
+// Exact volume and uniform gradient B[a][i] = dV/dx_ai (Flanagan-Belytschko), from the coefficients:
+// B_a = 1/8 sum_k s_ka dV/dc_k.
+inline real_t hex_uniform_gradient(const real_t c[8][3], real_t B[8][3]) {
+    real_t w[8][3];
+    const real_t v = hex_volume_derivatives(c, w + 1);
+    for (int i = 0; i < 3; ++i) w[0][i] = w[7][i] = 0;
+    for (int a = 0; a < 8; ++a) B[a][0] = B[a][1] = B[a][2] = 0;
+    hex_add_synthesis(w, &B[0][0]);
+    return v;
 }
 
 // One-point (centroid) volume 8 det J(0) and B1[a] = cof J(0) (xi_a, eta_a, zeta_a) = V_1 b_a(0).
@@ -130,7 +160,7 @@ inline void hex_hourglass_vectors(const real_t c[8][3], const real_t B[8][3], re
 // LS-DYNA characteristic length V / A_max. Collapsed faces of degenerate elements have area 0.
 inline real_t hex_max_face_area(const real_t p[8][3]) {
     static constexpr int faces[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
-    real_t amax = 0;
+    real_t n2max = 0;  // one square root for the largest (sqrt is monotonic: same result)
     for (const auto& f : faces) {
         real_t d1[3], d2[3], n[3];
         for (int i = 0; i < 3; ++i) {
@@ -138,9 +168,9 @@ inline real_t hex_max_face_area(const real_t p[8][3]) {
             d2[i] = p[f[3]][i] - p[f[1]][i];
         }
         hex_cross(d1, d2, n);
-        amax = std::max(amax, 0.5 * std::sqrt(hex_dot(n, n)));
+        n2max = std::max(n2max, hex_dot(n, n));
     }
-    return amax;
+    return 0.5 * std::sqrt(n2max);
 }
 
 // Shape-function derivatives dN_a/dxi_j at a parent point and the Jacobian dx/dxi (J[i][j] = dx_i/dxi_j).
@@ -208,17 +238,29 @@ struct BulkViscosity {
     real_t q = 0;
     real_t dt = 0;
 };
+// With a linear viscous damping of coefficient mu (solid_viscous_stress), Q += mu c: the step of the
+// linear bulk-viscosity term, which has the same form.
 inline BulkViscosity solid_bulk_viscosity(real_t rho, real_t c, real_t volume, real_t length, real_t tr_rate,
-                                          real_t q1, real_t q2) {
+                                          real_t q1, real_t q2, real_t mu = 0) {
     BulkViscosity b;
-    real_t qdt = 0;
+    real_t qdt = mu > 0 ? mu * c : 0.0;
     if (tr_rate < 0) {
-        const real_t l = std::cbrt(volume);
+        const real_t l = material::cbrt_positive(volume);
         b.q = rho * l * (q1 * l * tr_rate * tr_rate - q2 * c * tr_rate);
-        qdt = q2 * c + q1 * length * (-tr_rate);
+        qdt += q2 * c + q1 * length * (-tr_rate);
     }
     b.dt = length / (qdt + std::sqrt(qdt * qdt + c * c));
     return b;
+}
+
+// Linear viscous damping stress sv = mu rho c L D (*MAT_181 MU, docs/materials/rubber.md) from the
+// mid-step strain increment de = dt D (Voigt, tensor shears); returns its dissipation per unit
+// current volume over the step, sv : de = mu rho c L |D|^2 dt >= 0 (0 at set-up, dt = 0).
+inline real_t solid_viscous_stress(real_t mu, real_t rho, real_t c, real_t length, real_t dt, const real_t de[6],
+                                   real_t sv[6]) {
+    const real_t eta = dt > 0 ? mu * rho * c * length / dt : 0.0;
+    for (int k = 0; k < 6; ++k) sv[k] = eta * de[k];
+    return sv[0] * de[0] + sv[1] * de[1] + sv[2] * de[2] + 2 * (sv[3] * de[3] + sv[4] * de[4] + sv[5] * de[5]);
 }
 
 // Hughes-Winget rotation R = (I - dW/2)^-1 (I + dW/2) for the spin increment with axial vector

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "element/hexa_geometry.hpp"
 #include "element/tet4_geometry.hpp"
 #include "material/fast_cbrt.hpp"
 #include "material/hyperelastic_rubber.hpp"
@@ -53,6 +54,7 @@ RangeResult tet4_hyperelastic_forces(const ElementBlock& block, const Law& law, 
     real_t* bulk_q = bs.bulk_q.data();
     real_t* history = bs.history.data();
     const real_t density = law.density, q1 = in.bulk_q1, q2 = in.bulk_q2;
+    const real_t mu_v = material::viscous_damping_coefficient(law);  // *MAT_181 MU, else 0
     for (index_t e = e0; e < e1; ++e) {
         const std::size_t ue = static_cast<std::size_t>(e);
         const index_t* conn = nodes + 4 * ue;
@@ -121,11 +123,11 @@ RangeResult tet4_hyperelastic_forces(const ElementBlock& block, const Law& law, 
         // tr D (none at set-up, dt = 0: no bulk viscosity then).
         const real_t tr_rate = dt > 0 ? tr_m / six_vm : 0.0;
         // Bulk viscosity (compression only): q = rho l (Q1 l eps_kk^2 - Q2 c eps_kk), l = V^(1/3).
-        real_t q = 0, qdt = 0;
+        real_t q = 0, qdt = mu_v > 0 ? mu_v * c : 0.0;  // viscous damping: Q += MU c (as the linear bulk term)
         if (tr_rate < 0) {
             const real_t l = material::cbrt_positive(vol);
             q = rho * l * (q1 * l * tr_rate * tr_rate - q2 * c * tr_rate);
-            qdt = q2 * c + q1 * len * (-tr_rate);
+            qdt += q2 * c + q1 * len * (-tr_rate);
         }
         elem_dt[ue] = len / (qdt + std::sqrt(qdt * qdt + c * c));
 
@@ -138,10 +140,13 @@ RangeResult tet4_hyperelastic_forces(const ElementBlock& block, const Law& law, 
         // Trapezoidal in q as in stress: the force of q(n) acted over the first half of the step.
         r.damping_work += -0.5 * (bulk_q[ue] + q) * dt6 * tr_m;
         bulk_q[ue] = q;
+        // Viscous damping sv = MU rho c L D, D = sym(M) / (6 V_mid); dissipation V_mid sv : D dt.
+        real_t sv[6] = {0, 0, 0, 0, 0, 0};
+        if (mu_v > 0 && dt > 0) r.damping_work += dt6 * element::solid_viscous_stress(mu_v, rho, c, len, six_vm, m_sym, sv);
 
-        // f_a = V sigma grad N_a = sigma c_a / 6, with sigma = stress - q I.
-        const real_t sx = sixth * (sn[0] - q), sy = sixth * (sn[1] - q), sz = sixth * (sn[2] - q);
-        const real_t sxy = sixth * sn[3], syz = sixth * sn[4], szx = sixth * sn[5];
+        // f_a = V sigma grad N_a = sigma c_a / 6, with sigma = stress - q I + sv.
+        const real_t sx = sixth * (sn[0] - q + sv[0]), sy = sixth * (sn[1] - q + sv[1]), sz = sixth * (sn[2] - q + sv[2]);
+        const real_t sxy = sixth * (sn[3] + sv[3]), syz = sixth * (sn[4] + sv[4]), szx = sixth * (sn[5] + sv[5]);
         for (int a = 0; a < 4; ++a) {
             f[3 * a + 0] = sx * cf[a][0] + sxy * cf[a][1] + szx * cf[a][2];
             f[3 * a + 1] = sxy * cf[a][0] + sy * cf[a][1] + syz * cf[a][2];

@@ -146,14 +146,18 @@ RangeResult tet4np_stress_forces(const ElementBlock& block, const Law& law, Bloc
         for (int a = 0; a < 4; ++a) gmax2 = std::max(gmax2, g[a][0] * g[a][0] + g[a][1] * g[a][1] + g[a][2] * g[a][2]);
         const real_t len = 1.0 / std::sqrt(gmax2);  // minimum altitude: |grad N_a| = 1 / h_a
         const real_t tr_rate = dt > 0 ? (de[0] + de[1] + de[2]) / dt : 0.0;
-        const BulkViscosity bv = solid_bulk_viscosity(rho, c, vol, len, tr_rate, in.bulk_q1, in.bulk_q2);
+        const real_t mu_v = material::viscous_damping_coefficient(law);  // *MAT_181 MU, else 0
+        const BulkViscosity bv = solid_bulk_viscosity(rho, c, vol, len, tr_rate, in.bulk_q1, in.bulk_q2, mu_v);
         elem_dt[ue] = bv.dt;
         r.damping_work += -0.5 * (bs.bulk_q[ue] + bv.q) * (de[0] + de[1] + de[2]) * vol_mid;
         bs.bulk_q[ue] = bv.q;
+        real_t sv[6] = {0, 0, 0, 0, 0, 0};  // viscous damping MU rho c L D
+        if (mu_v > 0 && dt > 0) r.damping_work += vol_mid * solid_viscous_stress(mu_v, rho, c, len, dt, de, sv);
 
         // Stress: deviator now, pressure of step n until pass 3 replaces it.
         for (int k = 0; k < 6; ++k) s[k] = sd[k] + (k < 3 ? p_old : 0.0);
-        const real_t sf[6] = {sd[0] - bv.q, sd[1] - bv.q, sd[2] - bv.q, sd[3], sd[4], sd[5]};
+        const real_t sf[6] = {sd[0] - bv.q + sv[0], sd[1] - bv.q + sv[1], sd[2] - bv.q + sv[2],
+                              sd[3] + sv[3],        sd[4] + sv[4],        sd[5] + sv[5]};
         add_tet_forces(vol, sf, g, f);
         r.dt_min = std::min(r.dt_min, elem_dt[ue]);
     }

@@ -3,17 +3,40 @@
 #include <cmath>
 #include <limits>
 
+#include "material/mat156_evaluator.hpp"
+
 namespace myodyn::element {
+
+namespace {
+
+bool same_filter_state(const material::ActivationState& p, const material::ActivationState& q) {
+    return p.time == q.time && p.excitation == q.excitation && p.activation == q.activation;
+}
+
+}  // namespace
 
 RangeResult truss_muscle_forces(const ElementBlock& block, const material::Mat156& law, real_t area,
                                 BlockState& bs, std::vector<material::Mat156::State>& states,
                                 const StepInput& in, const MuscleStepInput& mi, index_t e0, index_t e1,
                                 real_t* corner_force, real_t* elem_dt) {
     RangeResult r;
+    if (e0 >= e1) return r;
+    const material::Mat156Evaluator point(law);
+    const real_t inv_dt = in.dt > 0 ? 1 / in.dt : 0.0;
+    const real_t sno = law.params.initial_stretch();
+    // a(t(n+1)) once per call: every truss whose filter state at n equals the first one's (all of
+    // them in a run: they start equal and see the same times) gets the same state at n+1; any
+    // other is advanced on its own, so the result is that of a per-truss update.
+    const material::ActivationState act_n = states[static_cast<std::size_t>(e0)].activation;
+    const material::ActivationState act_next = law.activation.advance(act_n, mi.time);
+    const index_t* nodes = block.nodes.data();
+    const real_t* ref = bs.reference.data();
+    real_t* stress = bs.stress.data();
+    real_t* muscle = bs.muscle.data();
     for (index_t e = e0; e < e1; ++e) {
         const std::size_t ue = static_cast<std::size_t>(e);
-        const std::size_t n1 = static_cast<std::size_t>(block.nodes[2 * ue]);
-        const std::size_t n2 = static_cast<std::size_t>(block.nodes[2 * ue + 1]);
+        const std::size_t n1 = static_cast<std::size_t>(nodes[2 * ue]);
+        const std::size_t n2 = static_cast<std::size_t>(nodes[2 * ue + 1]);
         real_t d[3], dv[3];
         for (int j = 0; j < 3; ++j) {
             d[j] = in.x[3 * n2 + j] - in.x[3 * n1 + j];
@@ -32,22 +55,21 @@ RangeResult truss_muscle_forces(const ElementBlock& block, const material::Mat15
         real_t d_old[3];
         for (int j = 0; j < 3; ++j) d_old[j] = d[j] - in.dt * dv[j];
         const real_t len_old = std::sqrt(d_old[0] * d_old[0] + d_old[1] * d_old[1] + d_old[2] * d_old[2]);
-        const real_t rate = in.dt > 0 ? (len - len_old) / in.dt : 0.0;
+        const real_t rate = (len - len_old) * inv_dt;
 
-        material::Mat156::Kinematics k;
-        k.length = len;
-        k.length_rate = rate;
-        k.initial_length = bs.reference[ue];
-        k.area = area;
-        k.time = mi.time;
-        const material::Mat156::Response res = law.evaluate(k, states[ue], states[ue]);
+        material::Mat156::State& st = states[ue];
+        st.activation = same_filter_state(st.activation, act_n) ? act_next
+                                                                : law.activation.advance(st.activation, mi.time);
+        const real_t inv_l = sno / ref[ue];  // 1/l_orig
+        const material::Mat156::Response res =
+            point.respond(len * inv_l, rate * inv_l, st.activation.activation, area, inv_l, st);
         if (!std::isfinite(res.force) && r.diag.failure == Failure::none)
             r.diag = Diagnostics{Failure::not_finite, k_no_index, e, res.force};
 
-        const real_t force_old = bs.stress[ue];
-        bs.stress[ue] = res.force;
+        const real_t force_old = stress[ue];
+        stress[ue] = res.force;
         r.internal_work += 0.5 * (force_old + res.force) * (len - len_old);
-        real_t* out = &bs.muscle[static_cast<std::size_t>(k_muscle_fields) * ue];
+        real_t* out = muscle + static_cast<std::size_t>(k_muscle_fields) * ue;
         out[0] = len;
         out[1] = res.activation;
         out[2] = res.f_length;
@@ -64,14 +86,15 @@ RangeResult truss_muscle_forces(const ElementBlock& block, const material::Mat15
         }
         // Two nodal masses joined by the spring-damper: pass 4 mu as the "element mass" of
         // truss_critical_time_step, whose relative mode uses m/4. Only the linear damper DMP
-        // enters the step, not the slope of the force-velocity curve: that "damping" is bounded
-        // (0 <= g <= c_mv, so the force it adds saturates and cannot grow without bound), while
-        // counting it would limit the step to ~m/c, e.g. 3e-5 ms instead of 0.1 ms for a 5 mm
-        // biceps mesh at 10% activation. See docs/materials/mat156.md.
+        // enters the step, not the slope of the force-velocity curve: that "damping" saturates
+        // (0 <= fV <= c_mv, the force stays bounded), and its slope at v = 0 made the biceps
+        // impact's step 3300 times smaller (docs/materials/mat156.md, "Step activation").
+        // truss_critical_time_step(k, c, 4 mu), mu = m1 m2/S, S = m1 + m2, multiplied by S/S so
+        // that one division remains: dt = 4 m1 m2/(sqrt(4 k m1 m2 S + (c S)^2) + c S).
         const real_t m1 = mi.node_mass[n1], m2 = mi.node_mass[n2];
-        const real_t reduced = m1 * m2 / (m1 + m2);
-        const real_t linear_damping = law.params.dmp * area / law.original_length(bs.reference[ue]);
-        elem_dt[ue] = material::truss_critical_time_step(res.stiffness, linear_damping, 4 * reduced);
+        const real_t linear_damping = area * law.params.dmp * inv_l;
+        const real_t sum_m = m1 + m2, four_m1m2 = 4 * m1 * m2, c_sum = linear_damping * sum_m;
+        elem_dt[ue] = four_m1m2 / (std::sqrt(four_m1m2 * res.stiffness * sum_m + c_sum * c_sum) + c_sum);
         r.dt_min = std::min(r.dt_min, elem_dt[ue]);
     }
     return r;

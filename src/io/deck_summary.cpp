@@ -85,6 +85,12 @@ nlohmann::ordered_json check_json(const Deck& deck, const CompileResult& r) {
     std::map<std::string, index_t> per_type;
     for (const auto& b : m.blocks) per_type[to_string(b.type)] += b.n_elements;
     counts["elements_by_type"] = per_type;
+    if (m.shells.size() > 0) per_type["shell"] += m.shells.size();
+    if (m.discretes.size() > 0) per_type["discrete"] += m.discretes.size();
+    counts["shells"] = m.shells.size();
+    counts["discretes"] = m.discretes.size();
+    counts["shell_sets"] = m.shell_sets.size();
+    counts["solid_sets"] = m.solid_sets.size();
     counts["parts"] = m.parts.size();
     counts["sections"] = m.sections.size();
     counts["materials"] = m.materials.size();
@@ -125,6 +131,11 @@ nlohmann::ordered_json check_json(const Deck& deck, const CompileResult& r) {
                 n += b.n_elements;
                 type = to_string(b.type);
             }
+        const auto pi = static_cast<index_t>(&p - m.parts.data());
+        for (std::size_t e = 0; e < m.shells.part.size(); ++e)
+            if (m.shells.part[e] == pi) ++n, type = "shell";
+        for (std::size_t e = 0; e < m.discretes.part.size(); ++e)
+            if (m.discretes.part[e] == pi) ++n, type = "discrete";
         pj["element_type"] = type;
         pj["elements"] = n;
         parts.push_back(pj);
@@ -168,9 +179,35 @@ nlohmann::ordered_json check_json(const Deck& deck, const CompileResult& r) {
     nlohmann::ordered_json un = nlohmann::ordered_json::array();
     for (const auto& u : r.unsupported) un.push_back({{"what", u.what}, {"count", u.count}, {"first", loc_json(u.first)}});
     j["unsupported"] = un;
+    for (const auto& [key, support] : {std::pair{"keywords_simulated", KeywordSupport::simulated},
+                                      std::pair{"keywords_read_not_simulated", KeywordSupport::read_not_simulated},
+                                      std::pair{"keywords_unknown", KeywordSupport::unknown}}) {
+        nlohmann::ordered_json list = nlohmann::ordered_json::array();
+        for (const auto& k : r.keywords)
+            if (k.support == support)
+                list.push_back({{"keyword", k.keyword}, {"count", k.count}, {"first", loc_json(k.first)}});
+        j[key] = list;
+    }
     j["end_time"] = m.control.end_time;
     j["end_cycle"] = m.control.end_cycle;
     return j;
+}
+
+std::string keyword_lists_text(const CompileResult& r) {
+    std::string out;
+    for (const auto& [title, support] : {std::pair{"keywords simulated", KeywordSupport::simulated},
+                                        std::pair{"keywords read, not yet simulated", KeywordSupport::read_not_simulated},
+                                        std::pair{"keywords unknown", KeywordSupport::unknown}}) {
+        std::string rows;
+        int n = 0;
+        for (const auto& k : r.keywords)
+            if (k.support == support) {
+                rows += fmt::format("  {:<50} x{:<6} first at {}:{}\n", k.keyword, k.count, k.first.file, k.first.line);
+                ++n;
+            }
+        out += fmt::format("{} ({}):\n{}", title, n, rows);
+    }
+    return out;
 }
 
 nlohmann::ordered_json input_error_json(const std::string& deck, const InputError& e) {

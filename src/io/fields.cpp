@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <string_view>
 
 #include <fmt/format.h>
 
@@ -45,7 +46,7 @@ static std::vector<std::string> split_commas(const std::string& t) {
     while (start <= t.size()) {
         std::size_t comma = t.find(',', start);
         if (comma == std::string::npos) comma = t.size();
-        out.push_back(trim(t.substr(start, comma - start)));
+        out.push_back(trim(std::string_view(t).substr(start, comma - start)));
         start = comma + 1;
     }
     return out;
@@ -71,7 +72,7 @@ void Fields::split(const std::vector<int>& widths) {
         std::size_t col = 0;
         for (std::size_t i = 0; i < widths.size() && col < t.size(); ++i) {
             const auto w = static_cast<std::size_t>(field_width(widths[i], kw_.format));
-            values_[i] = trim(t.substr(col, w));
+            values_[i] = trim(std::string_view(t).substr(col, w));  // no temporary: 16-wide fields pass SSO
             col += w;
         }
         check_spill(widths);

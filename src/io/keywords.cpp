@@ -52,11 +52,16 @@ struct Context {
 
 using Handler = std::function<void(const Context&)>;
 
+// One row of the keyword table: the keyword, its options, its reader and whether the run
+// simulates it. This table is the only place that says which keywords are simulated.
 struct KeywordSpec {
     const char* base;
     std::set<std::string> options;  // allowed option suffixes
     Handler handler;
+    KeywordSupport support = KeywordSupport::simulated;
 };
+
+constexpr KeywordSupport read_only = KeywordSupport::read_not_simulated;
 
 void read_node(const Context& c) {
     for (const auto& card : c.kw.cards) {
@@ -64,8 +69,8 @@ void read_node(const Context& c) {
         Fields f(c.deck, c.kw, card, {{"NID", 8}, {"X", 16}, {"Y", 16}, {"Z", 16}, {"TC", 8}, {"RC", 8}});
         const id_t tc = f.integer(4, 0);
         if (tc < 0 || tc > 7) f.fail(4, fmt::format("constraint code {} is not in 0..7", tc));
-        c.raw.nodes.push_back(RawNode{f.required_id(0, IdKind::node), f.position(1),
-                                      static_cast<int>(tc), c.loc(card)});
+        c.raw.nodes.push_back(RawNode{f.required_id(0, IdKind::node), f.position(1), static_cast<int>(tc),
+                                      CardRef{card.file, card.line}});
     }
 }
 
@@ -75,17 +80,20 @@ void read_element_solid(const Context& c) {
         if (trim(cards[i].text).empty()) continue;
         // Legacy one-line form: EID PID N1..N8 (10 x I8). Two-line form: EID PID / N1..N10.
         Fields head(c.deck, c.kw, cards[i], {"EID", "PID", "N1", "N2", "N3", "N4", "N5", "N6", "N7", "N8"}, 8);
-        RawElement e{head.required_id(0, IdKind::element), head.required_id(1, IdKind::part), {}, false, c.loc(cards[i])};
+        RawElement e{head.required_id(0, IdKind::element), head.required_id(1, IdKind::part), {}, 0, false,
+                     CardRef{cards[i].file, cards[i].line}};
         if (!head.blank(2) && head.integer(2) != 0) {
-            for (std::size_t k = 2; k < 10; ++k) e.nodes.push_back(head.id(k, IdKind::node, 0));
+            for (std::size_t k = 2; k < 10; ++k) e.nodes[k - 2] = head.id(k, IdKind::node, 0);
+            e.n_nodes = 8;
         } else {
             if (i + 1 >= cards.size())
                 head.fail(2, "element card without its node card (two-line form)");
             ++i;
             Fields n(c.deck, c.kw, cards[i], {"N1", "N2", "N3", "N4", "N5", "N6", "N7", "N8", "N9", "N10"}, 8);
-            for (std::size_t k = 0; k < 10; ++k) e.nodes.push_back(n.id(k, IdKind::node, 0));
+            for (std::size_t k = 0; k < 10; ++k) e.nodes[k] = n.id(k, IdKind::node, 0);
+            e.n_nodes = 10;
         }
-        c.raw.elements.push_back(std::move(e));
+        c.raw.elements.push_back(e);
     }
 }
 
@@ -94,25 +102,37 @@ void read_element_beam(const Context& c) {
         if (trim(card.text).empty()) continue;
         Fields f(c.deck, c.kw, card, {"EID", "PID", "N1", "N2", "N3"}, 8);
         c.raw.elements.push_back(RawElement{f.required_id(0, IdKind::element), f.required_id(1, IdKind::part),
-                                            {f.required_id(2, IdKind::node), f.required_id(3, IdKind::node)}, true,
-                                            c.loc(card)});
+                                            {f.required_id(2, IdKind::node), f.required_id(3, IdKind::node)}, 2, true,
+                                            CardRef{card.file, card.line}});
     }
 }
 
-void read_part(const Context& c) {
-    // Pairs of cards: heading, then PID SECID MID EOSID HGID GRAV ADPOPT TMID.
+// *PART, *PART_AVERAGED: pairs of cards, heading then PID SECID MID EOSID HGID GRAV ADPOPT TMID;
+// *PART_CONTACT: a third card FS FD DC VC OPTT SFT SSF.
+void read_part(const Context& c, bool averaged = false, bool contact = false) {
+    const std::size_t per_part = contact ? 3 : 2;
     const auto& cards = c.kw.cards;
-    if (cards.size() < 2) c.fail("PID", "missing card: *PART needs a heading card and a data card");
-    for (std::size_t i = 0; i + 1 < cards.size(); i += 2) {
+    if (cards.size() < per_part)
+        c.fail("PID", contact ? "missing card: *PART_CONTACT needs a heading, a data and a contact card"
+                              : "missing card: *PART needs a heading card and a data card");
+    for (std::size_t i = 0; i + per_part - 1 < cards.size(); i += per_part) {
         Fields f(c.deck, c.kw, cards[i + 1], {"PID", "SECID", "MID", "EOSID", "HGID", "GRAV", "ADPOPT", "TMID"});
         if (f.integer(3, 0) != 0) c.raw.report_unsupported("*PART EOSID (equation of state)", f.loc());
         c.raw.parts.push_back(RawPart{f.required_id(0, IdKind::part), f.required_id(1, IdKind::other),
                                       f.required_id(2, IdKind::material), trim(cards[i].text), f.loc()});
-        c.raw.parts.back().hgid = f.id(4, IdKind::other, 0);  // resolved against *HOURGLASS in resolve.cpp
+        RawPart& p = c.raw.parts.back();
+        p.hgid = f.id(4, IdKind::other, 0);  // resolved against *HOURGLASS in resolve.cpp
+        p.averaged = averaged;
+        if (contact) {
+            Fields g(c.deck, c.kw, cards[i + 2], {"FS", "FD", "DC", "VC", "OPTT", "SFT", "SSF"});
+            p.has_contact_card = true;
+            p.contact = PartContactCard{g.real(0), g.real(1), g.real(2), g.quantity(3, dim::stress),
+                                        g.quantity(4, dim::length), g.real(5), g.real(6)};
+        }
     }
-    if (cards.size() % 2 != 0) {
+    if (cards.size() % per_part != 0) {
         throw InputError(c.loc(cards.back()), c.kw.name, "PID",
-                         "heading card without its data card");
+                         contact ? "part without its data or contact card" : "heading card without its data card");
     }
 }
 
@@ -162,12 +182,11 @@ void read_mat_elastic(const Context& c) {
     c.raw.materials.push_back(Material{f.required_id(0, IdKind::material), "MAT_ELASTIC", f.loc(), m});
 }
 
-void read_set(const Context& c, std::map<id_t, RawSet>& sets) {
+void read_set(const Context& c, std::map<id_t, RawSet>& sets, IdKind member) {
     const std::size_t d = c.first_data_card();
     c.require_cards(d + 1, "SID DA1 DA2 DA3 DA4");
     auto head = c.fields(d, {"SID", "DA1", "DA2", "DA3", "DA4"});
     const id_t sid = head.required_id(0, IdKind::set);
-    const IdKind member = &sets == &c.raw.part_sets ? IdKind::part : IdKind::node;
     RawSet set{{}, head.loc()};
     for (std::size_t i = d + 1; i < c.kw.cards.size(); ++i) {
         auto ids = read_id_list(c.deck, c.kw, c.kw.cards[i], 8, 10, c.has("GENERATE") ? "B" : "ID", member);
@@ -182,9 +201,10 @@ void read_set(const Context& c, std::map<id_t, RawSet>& sets) {
             if (ids[k + 1] < ids[k])
                 throw InputError(c.loc(c.kw.cards[i]), c.kw.name, fmt::format("E{}", k / 2 + 1),
                                  fmt::format("range end {} is below its start {}", ids[k + 1], ids[k]));
-            if (ids[k + 1] - ids[k] >= 100'000'000)
+            if (ids[k + 1] - ids[k] >= 100'000'000 ||
+                set.members.size() + static_cast<std::size_t>(ids[k + 1] - ids[k]) >= 100'000'000)
                 throw InputError(c.loc(c.kw.cards[i]), c.kw.name, fmt::format("E{}", k / 2 + 1),
-                                 fmt::format("range {}..{} has more than 10^8 ids", ids[k], ids[k + 1]));
+                                 fmt::format("range {}..{} makes the set hold more than 10^8 ids", ids[k], ids[k + 1]));
             for (id_t n = ids[k]; n <= ids[k + 1]; ++n) set.members.push_back(n);
         }
     }
@@ -328,6 +348,17 @@ void read_control_bulk_viscosity(const Context& c) {
         f.fail(2, fmt::format("TYPE {} is not one of 1, -1, -2", type));
 }
 
+// *CONTROL_UNITS: LENGTH TIME MASS TEMP (A10 each; blank = LS-DYNA's defaults m sec kg k).
+void read_control_units(const Context& c) {
+    auto& ctl = c.raw.control;
+    ctl.unit_length = "m", ctl.unit_time = "sec", ctl.unit_mass = "kg", ctl.unit_temperature = "k";
+    if (c.kw.cards.empty()) return;
+    auto f = c.fields(0, {"LENGTH", "TIME", "MASS", "TEMP"});
+    std::string* into[4] = {&ctl.unit_length, &ctl.unit_time, &ctl.unit_mass, &ctl.unit_temperature};
+    for (std::size_t i = 0; i < 4; ++i)
+        if (!f.blank(i)) *into[i] = f.text(i);
+}
+
 void read_database(const Context& c, real_t OutputRequests::*interval) {
     c.require_cards(1, "DT BINARY LCUR IOOPT");
     auto f = c.fields(0, {"DT", "BINARY", "LCUR", "IOOPT"});
@@ -374,7 +405,7 @@ const std::vector<KeywordSpec>& keyword_table() {
         {"NODE", {}, read_node},
         {"ELEMENT_SOLID", {}, read_element_solid},
         {"ELEMENT_BEAM", {}, read_element_beam},
-        {"PART", {}, read_part},
+        {"PART", {}, [](const Context& c) { read_part(c); }},
         {"SECTION_SOLID", {"TITLE"}, read_section_solid},
         {"SECTION_BEAM", {"TITLE"}, read_section_beam},
         {"MAT_ELASTIC", {"TITLE"}, read_mat_elastic},
@@ -428,10 +459,13 @@ const std::vector<KeywordSpec>& keyword_table() {
              if (!c.raw.mech.segment_sets.emplace(sid, std::move(s)).second)
                  c.fail("SID", fmt::format("segment set {} is defined twice", sid));
          }},
-        {"SET_NODE_LIST", {"TITLE", "GENERATE"}, [](const Context& c) { read_set(c, c.raw.node_sets); }},
-        {"SET_NODE", {"TITLE"}, [](const Context& c) { read_set(c, c.raw.node_sets); }},
-        {"SET_PART_LIST", {"TITLE", "GENERATE"}, [](const Context& c) { read_set(c, c.raw.part_sets); }},
-        {"SET_PART", {"TITLE"}, [](const Context& c) { read_set(c, c.raw.part_sets); }},
+        {"SET_NODE_LIST", {"TITLE", "GENERATE"}, [](const Context& c) { read_set(c, c.raw.node_sets, IdKind::node); }},
+        {"SET_NODE", {"TITLE"}, [](const Context& c) { read_set(c, c.raw.node_sets, IdKind::node); }},
+        {"SET_PART_LIST", {"TITLE", "GENERATE"}, [](const Context& c) { read_set(c, c.raw.part_sets, IdKind::part); }},
+        {"SET_PART", {"TITLE"}, [](const Context& c) { read_set(c, c.raw.part_sets, IdKind::part); }},
+        // Sets of shells and solids are data only: simulated as far as a set goes.
+        {"SET_SHELL_LIST", {"TITLE", "GENERATE"}, [](const Context& c) { read_set(c, c.raw.shell_sets, IdKind::element); }},
+        {"SET_SOLID", {"TITLE", "GENERATE"}, [](const Context& c) { read_set(c, c.raw.solid_sets, IdKind::element); }},
         {"BOUNDARY_SPC_NODE", {"ID"}, [](const Context& c) { read_spc(c, false); }},
         {"BOUNDARY_SPC_SET", {"ID"}, [](const Context& c) { read_spc(c, true); }},
         {"BOUNDARY_PRESCRIBED_MOTION_NODE", {"ID"}, [](const Context& c) { read_prescribed_motion(c.raw, c.deck, c.kw, false, c.has("ID")); }},
@@ -447,6 +481,7 @@ const std::vector<KeywordSpec>& keyword_table() {
         {"CONTROL_TERMINATION", {}, read_control_termination},
         {"CONTROL_TIMESTEP", {}, read_control_timestep},
         {"CONTROL_BULK_VISCOSITY", {}, read_control_bulk_viscosity},
+        {"CONTROL_UNITS", {}, read_control_units},
         {"HOURGLASS", {"TITLE"}, [](const Context& c) { c.raw.hourglasses.push_back(read_hourglass(c.deck, c.kw)); }},
         {"CONTROL_HOURGLASS", {}, [](const Context& c) { c.raw.control_hourglass = read_control_hourglass(c.deck, c.kw); }},
         {"DATABASE_GLSTAT", {}, [](const Context& c) { read_database(c, &OutputRequests::glstat_dt); }},
@@ -467,6 +502,20 @@ const std::vector<KeywordSpec>& keyword_table() {
         {"DATABASE_HISTORY_NODE", {"SET", "ID"}, [](const Context& c) { read_history(c, c.raw.history_nodes); }},
         {"DATABASE_HISTORY_BEAM", {"SET", "ID"}, [](const Context& c) { read_history(c, c.raw.history_beams); }},
         {"DATABASE_HISTORY_SOLID", {"SET", "ID"}, [](const Context& c) { read_history(c, c.raw.history_solids); }},
+        // Read into the Model, not yet simulated (io/read_only_keywords.cpp): `run` refuses them.
+        {"ELEMENT_SHELL", {"THICKNESS"},
+         [](const Context& c) { read_element_shell(c.raw, c.deck, c.kw, c.has("THICKNESS")); }, read_only},
+        {"ELEMENT_DISCRETE", {}, [](const Context& c) { read_element_discrete(c.raw, c.deck, c.kw); }, read_only},
+        {"SECTION_SHELL", {"TITLE"}, [](const Context& c) { read_section_shell(c.raw, c.deck, c.kw, c.has("TITLE")); },
+         read_only},
+        {"SECTION_DISCRETE", {"TITLE"},
+         [](const Context& c) { read_section_discrete(c.raw, c.deck, c.kw, c.has("TITLE")); }, read_only},
+        {"PART_CONTACT", {}, [](const Context& c) { read_part(c, false, true); }, read_only},
+        {"PART_AVERAGED", {}, [](const Context& c) { read_part(c, true, false); }, read_only},
+        {"CONTROL_SOLID", {}, [](const Context& c) { read_control_solid(c.raw, c.deck, c.kw); }, read_only},
+        {"CONTROL_ENERGY", {}, [](const Context& c) { read_control_energy(c.raw, c.deck, c.kw); }, read_only},
+        {"CONTROL_DAMPING", {}, [](const Context& c) { read_control_damping(c.raw, c.deck, c.kw); }, read_only},
+        {"DAMPING_GLOBAL", {}, [](const Context& c) { read_damping_global(c.raw, c.deck, c.kw); }, read_only},
     };
     return table;
 }
@@ -557,22 +606,31 @@ bool converts_units(std::string_view base) {
         "SET_NODE_LIST", "SET_NODE", "SET_PART_LIST", "SET_PART", "BOUNDARY_SPC_NODE", "BOUNDARY_SPC_SET",
         "INITIAL_VELOCITY", "INITIAL_VELOCITY_NODE", "LOAD_BODY_X", "LOAD_BODY_Y", "LOAD_BODY_Z",
         "LOAD_NODE_POINT", "LOAD_NODE_SET", "CONTROL_TERMINATION", "CONTROL_TIMESTEP", "CONTROL_BULK_VISCOSITY",
+        "CONTROL_UNITS",
         "DATABASE_GLSTAT", "DATABASE_NODOUT", "DATABASE_ELOUT", "DATABASE_SPCFORC", "DATABASE_MATSUM",
         "DATABASE_RCFORC", "DATABASE_RWFORC", "DATABASE_BINARY_D3PLOT", "DATABASE_HISTORY_NODE",
-        "DATABASE_HISTORY_BEAM", "DATABASE_HISTORY_SOLID"};
+        "DATABASE_HISTORY_BEAM", "DATABASE_HISTORY_SOLID", "ELEMENT_SHELL", "ELEMENT_DISCRETE", "SECTION_SHELL",
+        "SECTION_DISCRETE", "SET_SHELL_LIST", "SET_SOLID", "PART_CONTACT", "PART_AVERAGED", "CONTROL_SOLID",
+        "CONTROL_ENERGY", "CONTROL_DAMPING", "DAMPING_GLOBAL"};
     return aware.count(base) != 0;
 }
 
 RawDeck read_keywords(const Deck& deck) {
     RawDeck raw;
+    raw.files = deck.files;
     raw.has_missing_includes = !deck.missing_includes.empty();
     for (const auto& tb : deck.transforms)
         for (const auto& [what, loc] : tb.t.unsupported) raw.report_unsupported(what, loc);
     for (const auto& [what, loc] : deck.unsupported) raw.report_unsupported(what, loc);
+    std::map<std::string, std::size_t, std::less<>> use_of;  // keyword name -> index in raw.keyword_uses
     for (const auto& kw : deck.keywords) {
         Options options;
         const std::string name = canonical_name(kw.name);
         const KeywordSpec* spec = match(name, options);
+        const KeywordSupport support = spec == nullptr ? KeywordSupport::unknown : spec->support;
+        const auto [use, fresh] = use_of.try_emplace(kw.name, raw.keyword_uses.size());
+        if (fresh) raw.keyword_uses.push_back(KeywordUse{"*" + kw.name, support, 0, deck.loc(kw)});
+        ++raw.keyword_uses[use->second].count;
         if (spec == nullptr) {
             raw.report_unsupported(name == kw.name ? "*" + kw.name : fmt::format("*{} (= *{})", kw.name, name),
                                    deck.loc(kw));
@@ -591,6 +649,8 @@ RawDeck read_keywords(const Deck& deck) {
                                                spec->base),
                                    deck.loc(kw));
         spec->handler(Context{raw, deck, kw, options});
+        if (support == KeywordSupport::read_not_simulated)
+            raw.report_unsupported(fmt::format("*{} (read, not yet simulated)", kw.name), deck.loc(kw));
     }
     // The reader's warnings (parameters, spilling fields) first.
     raw.warnings.insert(raw.warnings.begin(), deck.warnings.begin(), deck.warnings.end());

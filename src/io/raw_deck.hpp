@@ -14,19 +14,28 @@
 
 namespace myodyn::io::detail {
 
+// The card a record came from: an index into Deck::files (RawDeck::files) and a line. The
+// million-record keywords (*NODE, *ELEMENT_*) keep this instead of a SourceLoc, whose file name
+// would be copied once per record.
+struct CardRef {
+    int file = 0;
+    int line = 0;
+};
+
 struct RawNode {
     id_t id;
     std::array<real_t, 3> x;
     int tc;
-    SourceLoc loc;
+    CardRef ref;
 };
 
 struct RawElement {
     id_t id;
     id_t part;
-    std::vector<id_t> nodes;
+    std::array<id_t, 10> nodes;  // N1..N10 (trusses: N1 N2); unused slots 0
+    int n_nodes;                 // node slots read: 2 (beam), 8 or 10 (solid)
     bool is_beam;
-    SourceLoc loc;
+    CardRef ref;
 };
 
 struct RawPart {
@@ -34,6 +43,30 @@ struct RawPart {
     std::string title;
     SourceLoc loc;
     id_t hgid = 0;  // *HOURGLASS id (0: *CONTROL_HOURGLASS)
+    bool averaged = false;          // *PART_AVERAGED
+    bool has_contact_card = false;  // *PART_CONTACT
+    PartContactCard contact{};
+};
+
+// *ELEMENT_SHELL(_THICKNESS), *ELEMENT_DISCRETE (read, not yet simulated).
+struct RawShell {
+    id_t id, part;
+    std::array<id_t, 4> nodes;
+    std::array<real_t, 4> thickness;
+    real_t beta;
+    SourceLoc loc;
+};
+struct RawDiscrete {
+    id_t id, part, n1, n2, vid;
+    real_t scale;
+    int pf;
+    real_t offset;
+    SourceLoc loc;
+};
+struct RawGlobalDamping {
+    id_t curve;  // 0: none
+    GlobalDamping card;
+    SourceLoc loc;
 };
 
 struct RawSet {
@@ -97,6 +130,8 @@ struct RawMechanics {
 };
 
 struct RawDeck {
+    std::vector<std::string> files;  // Deck::files, for CardRef
+    SourceLoc loc(CardRef r) const { return {files.at(static_cast<std::size_t>(r.file)), r.line}; }
     std::vector<RawNode> nodes;
     std::vector<RawElement> elements;
     std::vector<RawPart> parts;
@@ -105,6 +140,14 @@ struct RawDeck {
     std::vector<std::pair<Curve, SourceLoc>> curves;
     std::map<id_t, RawSet> node_sets;
     std::map<id_t, RawSet> part_sets;
+    // Read, not yet simulated: shells, discrete elements, element sets, controls, damping.
+    std::vector<RawShell> shells;
+    std::vector<RawDiscrete> discretes;
+    std::map<id_t, RawSet> shell_sets, solid_sets;
+    ControlSolid control_solid;
+    ControlEnergy control_energy;
+    ControlDamping control_damping;
+    std::vector<RawGlobalDamping> global_damping;
     std::vector<RawSpc> spcs;
     std::vector<RawVelocity> velocities;
     std::vector<RawBodyLoad> body_loads;
@@ -118,6 +161,7 @@ struct RawDeck {
     ControlSettings control;
     OutputRequests output;
     std::vector<Unsupported> unsupported;
+    std::vector<KeywordUse> keyword_uses;
     std::vector<std::string> warnings;
     SourceLoc lctm_loc;  // *CONTROL_TIMESTEP card, for messages about LCTM
     std::vector<Function> functions;                   // *DEFINE_FUNCTION
@@ -143,6 +187,20 @@ void read_define_curve_function(RawDeck& raw, const Deck& deck, const KeywordBlo
 // Links the external names of every function program to curves and functions of `model`
 // (curves already in place) and refuses recursion.
 void link_functions(Model& model);
+
+// Keywords read into the Model whose physics comes later (io/read_only_keywords.cpp): the
+// keyword table marks them "read, not yet simulated".
+void read_element_shell(RawDeck& raw, const Deck& deck, const KeywordBlock& kw, bool thickness);
+void read_element_discrete(RawDeck& raw, const Deck& deck, const KeywordBlock& kw);
+void read_section_shell(RawDeck& raw, const Deck& deck, const KeywordBlock& kw, bool titled);
+void read_section_discrete(RawDeck& raw, const Deck& deck, const KeywordBlock& kw, bool titled);
+void read_control_solid(RawDeck& raw, const Deck& deck, const KeywordBlock& kw);
+void read_control_energy(RawDeck& raw, const Deck& deck, const KeywordBlock& kw);
+void read_control_damping(RawDeck& raw, const Deck& deck, const KeywordBlock& kw);
+void read_damping_global(RawDeck& raw, const Deck& deck, const KeywordBlock& kw);
+// Shells, discrete elements, element sets, controls and damping into the Model (after parts
+// and curves are resolved).
+void resolve_read_only(RawDeck& raw, Model& m, const std::map<id_t, index_t>& curve_index);
 
 // Interprets every keyword block of the deck into raw records.
 RawDeck read_keywords(const Deck& deck);

@@ -1,5 +1,6 @@
 // Resolves the ids of the raw records into dense indices and builds the Model.
 #include <algorithm>
+#include <array>
 #include <map>
 #include <numeric>
 #include <type_traits>
@@ -15,6 +16,16 @@ namespace myodyn::io::detail {
 namespace {
 
 std::string where(const SourceLoc& l) { return fmt::format("{}:{}", l.file, l.line); }
+
+const char* section_keyword(SectionKind k) {
+    switch (k) {
+        case SectionKind::solid: return "SECTION_SOLID";
+        case SectionKind::beam: return "SECTION_BEAM";
+        case SectionKind::shell: return "SECTION_SHELL";
+        case SectionKind::discrete: return "SECTION_DISCRETE";
+    }
+    return "SECTION";
+}
 
 // Dense index by id; a repeated id is an error at the second definition. `keyword` is the
 // keyword name for messages, or a function of the item giving it.
@@ -77,7 +88,7 @@ struct Resolver {
     }
 
     // 6 V = (x2-x1) . ((x3-x1) x (x4-x1)) must be positive (LS-DYNA's node order).
-    void check_tet_orientation(const RawElement& e, const std::vector<index_t>& n) const {
+    void check_tet_orientation(const RawElement& e, const index_t* n) const {
         real_t d[3][3];
         for (int a = 0; a < 3; ++a)
             for (int j = 0; j < 3; ++j)
@@ -86,19 +97,19 @@ struct Resolver {
                              d[0][1] * (d[1][0] * d[2][2] - d[1][2] * d[2][0]) +
                              d[0][2] * (d[1][0] * d[2][1] - d[1][1] * d[2][0]);
         if (!(six_v > 0))
-            throw InputError(e.loc, "ELEMENT_SOLID", "N1",
+            throw InputError(raw.loc(e.ref), "ELEMENT_SOLID", "N1",
                              fmt::format("tetrahedron {} has {} volume {:.6g}: order N1 N2 N3 so that N4 lies "
                                          "on the side of face N1 N2 N3 given by the right-hand rule",
                                          e.id, six_v == 0 ? "zero" : "negative", six_v / 6));
     }
-    void check_truss_length(const RawElement& e, const std::vector<index_t>& n) const {
+    void check_truss_length(const RawElement& e, const index_t* n) const {
         real_t len2 = 0;
         for (int j = 0; j < 3; ++j) {
             const real_t d = m.x0[3 * static_cast<std::size_t>(n[1]) + j] - m.x0[3 * static_cast<std::size_t>(n[0]) + j];
             len2 += d * d;
         }
         if (!(len2 > 0))
-            throw InputError(e.loc, "ELEMENT_BEAM", "N2",
+            throw InputError(raw.loc(e.ref), "ELEMENT_BEAM", "N2",
                              fmt::format("truss {} has zero length: nodes {} and {} are at the same place", e.id,
                                          e.nodes[0], e.nodes[1]));
     }
@@ -152,14 +163,14 @@ struct Resolver {
     }
     // An 8-node solid (hexahedron or degenerate: wedge N1 N2 N3 N4 N5 N5 N6 N6): positive exact
     // volume and positive Jacobian at the 8 Gauss points (the corner Jacobians of a wedge vanish).
-    void check_hex_shape(const RawElement& e, const Part& part, const std::vector<index_t>& n) const {
+    void check_hex_shape(const RawElement& e, const Part& part, const index_t* n) const {
         real_t X[8][3];
         for (int a = 0; a < 8; ++a)
-            for (int j = 0; j < 3; ++j) X[a][j] = m.x0[3 * static_cast<std::size_t>(n[static_cast<std::size_t>(a)]) + j];
+            for (int j = 0; j < 3; ++j) X[a][j] = m.x0[3 * static_cast<std::size_t>(n[a]) + j];
         real_t volume = 0, det_min = 0;
         element::hex8_shape(X, volume, det_min);
         if (!(volume > 0) || !(det_min > 0))
-            throw InputError(e.loc, "ELEMENT_SOLID", "N1",
+            throw InputError(raw.loc(e.ref), "ELEMENT_SOLID", "N1",
                              fmt::format("hexahedron {} of part {} is inverted or too distorted (volume {:.6g}, "
                                          "smallest Gauss-point Jacobian {:.6g}): N1 N2 N3 N4 must run "
                                          "counter-clockwise seen from N5 N6 N7 N8 (wedges: N1 N2 N3 N4 N5 N5 N6 N6)",
@@ -167,6 +178,7 @@ struct Resolver {
     }
     // Element shape / section / material combinations that myodyn cannot run, reported by name.
     void report_unsupported_solids();
+    void check_unique_element_ids() const;
     void nodes_();
     void curves_();
     void parts_();
@@ -177,13 +189,15 @@ struct Resolver {
 
 void Resolver::nodes_() {
     // Stable, so that of two nodes with one id the later in the deck is the one reported.
-    std::stable_sort(raw.nodes.begin(), raw.nodes.end(),
-              [](const RawNode& a, const RawNode& b) { return a.id < b.id; });
+    // (Decks usually list nodes in id order: then there is nothing to sort.)
+    const auto by_id = [](const RawNode& a, const RawNode& b) { return a.id < b.id; };
+    if (!std::is_sorted(raw.nodes.begin(), raw.nodes.end(), by_id))
+        std::stable_sort(raw.nodes.begin(), raw.nodes.end(), by_id);
     for (std::size_t i = 1; i < raw.nodes.size(); ++i)
         if (raw.nodes[i].id == raw.nodes[i - 1].id)
-            throw InputError(raw.nodes[i].loc, "NODE", "NID",
+            throw InputError(raw.loc(raw.nodes[i].ref), "NODE", "NID",
                              fmt::format("node {} is defined twice (first at {})", raw.nodes[i].id,
-                                         where(raw.nodes[i - 1].loc)));
+                                         where(raw.loc(raw.nodes[i - 1].ref))));
     const std::size_t n = raw.nodes.size();
     m.node_ids.resize(n);
     m.x0.resize(3 * n);
@@ -221,11 +235,14 @@ void Resolver::parts_() {
         [](const Material& x) { return x.keyword; }, "MID", "material");
     const auto sec_index = index_by_id(
         m.sections, [](const Section& x) { return std::pair{x.id, x.loc}; },
-        [](const Section& x) { return std::string(x.kind == SectionKind::beam ? "SECTION_BEAM" : "SECTION_SOLID"); },
+        [](const Section& x) { return std::string(section_keyword(x.kind)); },
         "SECID", "section");
     index_by_id(raw.parts, [](const RawPart& p) { return std::pair{p.id, p.loc}; }, "PART", "PID", "part");
     for (const auto& p : raw.parts) {
         Part part{p.id, p.title, k_no_index, k_no_index, p.loc};
+        part.averaged = p.averaged;
+        part.has_contact_card = p.has_contact_card;
+        part.contact = p.contact;
         if (const auto it = sec_index.find(p.section); it != sec_index.end()) {
             part.section = it->second;
         } else if (raw.unsupported_sections.count(p.section) == 0) {
@@ -245,74 +262,107 @@ void Resolver::parts_() {
 
 const char* const k_node_fields[] = {"N1", "N2", "N3", "N4", "N5", "N6", "N7", "N8", "N9", "N10"};
 
-// Distinct nodes of a solid's node list, in order, dropping trailing repeats and zeros.
-std::vector<id_t> distinct_solid_nodes(const std::vector<id_t>& nodes) {
-    std::vector<id_t> out;
-    for (id_t n : nodes) {
+// Distinct nonzero nodes of a solid's node slots, in order (trailing repeats and zeros dropped).
+struct NodeIds {
+    std::array<id_t, 10> id{};
+    std::array<int, 10> slot{};  // the first slot (N1 = 0) holding id[i]
+    std::size_t n = 0;
+};
+NodeIds distinct_solid_nodes(const RawElement& e) {
+    NodeIds out;
+    for (int k = 0; k < e.n_nodes; ++k) {
+        const id_t n = e.nodes[static_cast<std::size_t>(k)];
         if (n == 0) continue;
-        if (std::find(out.begin(), out.end(), n) == out.end()) out.push_back(n);
+        const auto end = out.id.begin() + static_cast<std::ptrdiff_t>(out.n);
+        if (std::find(out.id.begin(), end, n) == end) {
+            out.slot[out.n] = k;
+            out.id[out.n++] = n;
+        }
     }
     return out;
 }
 
+// A repeated element id is an error at its earliest second definition in the deck.
+void Resolver::check_unique_element_ids() const {
+    std::vector<std::pair<id_t, std::size_t>> ids(raw.elements.size());  // (id, deck order)
+    for (std::size_t i = 0; i < ids.size(); ++i) ids[i] = {raw.elements[i].id, i};
+    std::sort(ids.begin(), ids.end());
+    std::size_t second = ids.size(), first = 0;
+    for (std::size_t k = 1; k < ids.size(); ++k)
+        if (ids[k].first == ids[k - 1].first && (k < 2 || ids[k - 2].first != ids[k].first) && ids[k].second < second) {
+            second = ids[k].second;
+            first = ids[k - 1].second;
+        }
+    if (second == ids.size()) return;
+    const RawElement& e = raw.elements[second];
+    throw InputError(raw.loc(e.ref), e.is_beam ? "ELEMENT_BEAM" : "ELEMENT_SOLID", "EID",
+                     fmt::format("element {} is defined twice (first at {})", e.id,
+                                 where(raw.loc(raw.elements[first].ref))));
+}
+
 void Resolver::elements_() {
+    check_unique_element_ids();
     std::map<id_t, index_t> part_index;
     for (std::size_t i = 0; i < m.parts.size(); ++i) part_index[m.parts[i].id] = static_cast<index_t>(i);
-    std::map<id_t, SourceLoc> seen;
     std::map<std::pair<index_t, ElementType>, index_t> block_of_part;  // one block per part and element type
+    auto last_part = part_index.end();  // elements of one part usually come together
     for (const auto& e : raw.elements) {
         const char* kw = e.is_beam ? "ELEMENT_BEAM" : "ELEMENT_SOLID";
-        if (const auto [it, fresh] = seen.emplace(e.id, e.loc); !fresh)
-            throw InputError(e.loc, kw, "EID",
-                             fmt::format("element {} is defined twice (first at {})", e.id, where(it->second)));
-        const auto pit = part_index.find(e.part);
+        if (last_part == part_index.end() || last_part->first != e.part) last_part = part_index.find(e.part);
+        const auto pit = last_part;
         if (pit == part_index.end())
-            throw InputError(e.loc, kw, "PID",
+            throw InputError(raw.loc(e.ref), kw, "PID",
                              fmt::format("element {} refers to part {}, which does not exist", e.id, e.part));
         const Part& part = m.parts[static_cast<std::size_t>(pit->second)];
-        std::vector<index_t> nodes;
+        std::array<index_t, 8> nodes{};
+        int nn = 0;
         ElementType type{};
         if (e.is_beam) {
             type = ElementType::truss;
-            for (std::size_t k = 0; k < 2; ++k) nodes.push_back(node(e.nodes[k], e.loc, kw, k == 0 ? "N1" : "N2"));
+            for (std::size_t k = 0; k < 2; ++k) nodes[k] = node(e.nodes[k], raw.loc(e.ref), kw, k == 0 ? "N1" : "N2");
+            nn = 2;
             if (nodes[0] == nodes[1])
-                throw InputError(e.loc, kw, "N2", fmt::format("truss {} has both ends on node {}", e.id, e.nodes[0]));
-            check_truss_length(e, nodes);
+                throw InputError(raw.loc(e.ref), kw, "N2", fmt::format("truss {} has both ends on node {}", e.id, e.nodes[0]));
+            check_truss_length(e, nodes.data());
         } else {
             // A missing node is an error whatever the element shape turns out to be.
-            for (std::size_t k = 0; k < e.nodes.size(); ++k)
-                if (e.nodes[k] != 0) node(e.nodes[k], e.loc, kw, k_node_fields[k]);
-            const auto distinct = distinct_solid_nodes(e.nodes);
+            std::array<index_t, 10> slot_node{};
+            for (std::size_t k = 0; k < static_cast<std::size_t>(e.n_nodes); ++k) {
+                if (e.nodes[k] == 0) continue;
+                slot_node[k] = m.find_node(e.nodes[k]);
+                if (slot_node[k] == k_no_index) node(e.nodes[k], raw.loc(e.ref), kw, k_node_fields[k]);
+            }
+            const NodeIds distinct = distinct_solid_nodes(e);
             // 8 node slots N1..N8 given and no N9/N10: a hexahedron, or a degenerate one (5-7
             // distinct nodes: pyramid, wedge N1 N2 N3 N4 N5 N5 N6 N6), run by the hex formulations.
-            const bool hex_slots = e.nodes.size() >= 8 &&
-                                   std::all_of(e.nodes.begin(), e.nodes.begin() + 8, [](id_t n) { return n != 0; }) &&
-                                   std::all_of(e.nodes.begin() + 8, e.nodes.end(), [](id_t n) { return n == 0; });
-            if (distinct.size() == 4) {
+            const auto slots = e.nodes.begin();
+            const bool hex_slots = e.n_nodes >= 8 && std::all_of(slots, slots + 8, [](id_t n) { return n != 0; }) &&
+                                   std::all_of(slots + 8, slots + e.n_nodes, [](id_t n) { return n == 0; });
+            if (distinct.n == 4) {
                 type = ElementType::tet4;
-                static const char* names[] = {"N1", "N2", "N3", "N4"};
-                for (std::size_t k = 0; k < 4; ++k) nodes.push_back(node(distinct[k], e.loc, kw, names[k]));
-                check_tet_orientation(e, nodes);
-            } else if (distinct.size() >= 5 && hex_slots) {
+                for (std::size_t k = 0; k < 4; ++k) nodes[k] = slot_node[static_cast<std::size_t>(distinct.slot[k])];
+                nn = 4;
+                check_tet_orientation(e, nodes.data());
+            } else if (distinct.n >= 5 && hex_slots) {
                 type = ElementType::hex8;
-                for (std::size_t k = 0; k < 8; ++k) nodes.push_back(node(e.nodes[k], e.loc, kw, k_node_fields[k]));
-                check_hex_shape(e, part, nodes);
+                for (std::size_t k = 0; k < 8; ++k) nodes[k] = slot_node[k];
+                nn = 8;
+                check_hex_shape(e, part, nodes.data());
             } else {
                 raw.report_unsupported(fmt::format("*ELEMENT_SOLID with {} distinct nodes (4-node tetrahedra and "
                                                    "8-node hexahedra only)",
-                                                   distinct.size()),
-                                       e.loc);
+                                                   distinct.n),
+                                       raw.loc(e.ref));
                 continue;
             }
         }
         if (part.section != k_no_index) {
             const Section& s = m.sections[static_cast<std::size_t>(part.section)];
-            const bool want_beam = type == ElementType::truss;
-            if ((s.kind == SectionKind::beam) != want_beam)
-                throw InputError(e.loc, kw, "PID",
-                                 fmt::format("element {} is a {} but part {} has a {} section ({})", e.id,
-                                             to_string(type), part.id,
-                                             s.kind == SectionKind::beam ? "beam" : "solid", where(s.loc)));
+            const SectionKind want = type == ElementType::truss ? SectionKind::beam : SectionKind::solid;
+            if (s.kind != want)
+                throw InputError(raw.loc(e.ref), kw, "PID",
+                                 fmt::format("element {} is a {} but part {} has a *{} ({})", e.id,
+                                             to_string(type), part.id, section_keyword(s.kind), where(s.loc)));
         }
         auto [bit, fresh] = block_of_part.emplace(std::pair{pit->second, type}, static_cast<index_t>(m.blocks.size()));
         if (fresh) {
@@ -324,10 +374,10 @@ void Resolver::elements_() {
         }
         ElementBlock& b = m.blocks[static_cast<std::size_t>(bit->second)];
         if (b.type != type)
-            throw InputError(e.loc, kw, "PID",
+            throw InputError(raw.loc(e.ref), kw, "PID",
                              fmt::format("part {} mixes {} and {} elements", part.id, to_string(b.type), to_string(type)));
         b.element_ids.push_back(e.id);
-        b.nodes.insert(b.nodes.end(), nodes.begin(), nodes.end());
+        b.nodes.insert(b.nodes.end(), nodes.begin(), nodes.begin() + nn);
         ++b.n_elements;
     }
     // Parts with an unsupported material or section were reported with their keyword.
@@ -457,12 +507,14 @@ CompileResult resolve(RawDeck raw, const std::string& deck_path) {
     r.curves_();
     r.parts_();
     r.elements_();
+    resolve_read_only(raw, m, r.curve_index);  // io/read_only_keywords.cpp
     r.conditions_();
     resolve_prescribed_motion(raw, m);  // io/boundary_keywords.cpp
     r.outputs_();
     resolve_mechanics(raw, m);
     out.unsupported = raw.unsupported;
     out.warnings = raw.warnings;
+    out.keywords = std::move(raw.keyword_uses);
     if (m.control.end_time <= 0 && m.control.end_cycle <= 0)
         out.warnings.push_back("no *CONTROL_TERMINATION: the run needs --end-time");
     return out;
@@ -471,6 +523,15 @@ CompileResult resolve(RawDeck raw, const std::string& deck_path) {
 }  // namespace myodyn::io::detail
 
 namespace myodyn::io {
+
+const char* to_string(KeywordSupport s) {
+    switch (s) {
+        case KeywordSupport::simulated: return "simulated";
+        case KeywordSupport::read_not_simulated: return "read, not yet simulated";
+        case KeywordSupport::unknown: return "unknown";
+    }
+    return "?";
+}
 
 CompileResult compile_deck(const Deck& deck) {
     return detail::resolve(detail::read_keywords(deck), deck.files.empty() ? "" : deck.files.front());

@@ -82,6 +82,9 @@ struct Writer {
     void parts_sections_materials(std::vector<bool>& part_written);
     void material(const Material& mat);
     void elements(const std::vector<bool>& part_written);
+    void section(const Section& sec);
+    void read_only_elements(const std::vector<bool>& part_written);
+    void read_only_controls();
     void curves();
     void conditions();
     void outputs();
@@ -181,22 +184,142 @@ void Writer::parts_sections_materials(std::vector<bool>& part_written) {
             continue;
         }
         part_written[i] = true;
-        keyword("PART");
+        keyword(p.has_contact_card ? "PART_CONTACT" : p.averaged ? "PART_AVERAGED" : "PART");
+        if (p.has_contact_card && p.averaged)
+            report.omitted.push_back(fmt::format("part {}: *PART_AVERAGED with a contact card (written as "
+                                                 "*PART_CONTACT)",
+                                                 p.id));
         line(p.title);
         line(card_line({int_field(p.id), int_field(m.sections[static_cast<std::size_t>(p.section)].id),
                         int_field(mat.id)}));
+        if (p.has_contact_card) {
+            const PartContactCard& c = p.contact;
+            line(card_line({real_field(c.fs), real_field(c.fd), real_field(c.dc), real_field(c.vc), real_field(c.optt),
+                            real_field(c.sft), real_field(c.ssf)}));
+        }
     }
-    for (const Section& sec : m.sections) {
-        if (sec.kind == SectionKind::beam) {
+    for (const Section& sec : m.sections) section(sec);
+    for (const Material& mat : m.materials) material(mat);
+}
+
+void Writer::section(const Section& sec) {
+    switch (sec.kind) {
+        case SectionKind::beam:
             keyword("SECTION_BEAM");
             line(card_line({int_field(sec.id), int_field(sec.elform)}));
             line(card_line({real_field(sec.area)}));
-        } else {
+            return;
+        case SectionKind::solid:
             keyword("SECTION_SOLID");
             line(card_line({int_field(sec.id), int_field(sec.elform)}));
+            return;
+        case SectionKind::shell: {
+            const ShellSection& h = sec.shell;
+            keyword("SECTION_SHELL");
+            line(card_line({int_field(sec.id), int_field(sec.elform), real_field(h.shrf), real_field(h.nip),
+                            real_field(h.propt), real_field(h.qr_irid), int_field(h.icomp), int_field(h.setyp)}));
+            line(card_line({real_field(h.thickness[0]), real_field(h.thickness[1]), real_field(h.thickness[2]),
+                            real_field(h.thickness[3]), real_field(h.nloc), real_field(h.marea), real_field(h.idof),
+                            int_field(h.edgset)}));
+            for (std::size_t i = 0; i < h.angles.size(); i += 8) {
+                std::vector<OutField> f;
+                for (std::size_t k = i; k < std::min(h.angles.size(), i + 8); ++k) f.push_back(real_field(h.angles[k]));
+                line(card_line(f));
+            }
+            return;
+        }
+        case SectionKind::discrete: {
+            const DiscreteSection& d = sec.discrete;
+            keyword("SECTION_DISCRETE");
+            line(card_line({int_field(sec.id), int_field(d.dro), real_field(d.kd), real_field(d.v0), real_field(d.cl),
+                            real_field(d.fd)}));
+            line(card_line({real_field(d.cdl), real_field(d.tdl)}));
+            return;
         }
     }
-    for (const Material& mat : m.materials) material(mat);
+}
+
+// Shells, discrete elements and element sets (read, not yet simulated).
+void Writer::read_only_elements(const std::vector<bool>& part_written) {
+    const ShellElements& sh = m.shells;
+    bool any_thickness = false;
+    for (real_t t : sh.thickness) any_thickness = any_thickness || t != 0 || std::signbit(t);
+    for (real_t b : sh.beta) any_thickness = any_thickness || b != 0 || std::signbit(b);
+    bool dropped = false;
+    if (sh.size() > 0) keyword(any_thickness ? "ELEMENT_SHELL_THICKNESS" : "ELEMENT_SHELL");
+    for (std::size_t e = 0; e < sh.ids.size(); ++e) {
+        if (!part_written[static_cast<std::size_t>(sh.part[e])]) {
+            dropped = true;
+            continue;
+        }
+        std::vector<OutField> f{int_field(sh.ids[e], 8), int_field(m.parts[static_cast<std::size_t>(sh.part[e])].id, 8)};
+        for (std::size_t k = 0; k < 4; ++k) f.push_back(int_field(node_id(sh.nodes[4 * e + k]), 8));
+        line(card_line(f));
+        if (any_thickness)
+            line(card_line({real_field(sh.thickness[4 * e], 16), real_field(sh.thickness[4 * e + 1], 16),
+                            real_field(sh.thickness[4 * e + 2], 16), real_field(sh.thickness[4 * e + 3], 16),
+                            real_field(sh.beta[e], 16)}));
+    }
+    const DiscreteElements& de = m.discretes;
+    if (de.size() > 0) keyword("ELEMENT_DISCRETE");
+    for (std::size_t e = 0; e < de.ids.size(); ++e) {
+        if (!part_written[static_cast<std::size_t>(de.part[e])]) {
+            dropped = true;
+            continue;
+        }
+        const index_t n2 = de.nodes[2 * e + 1];
+        line(card_line({int_field(de.ids[e], 8), int_field(m.parts[static_cast<std::size_t>(de.part[e])].id, 8),
+                        int_field(node_id(de.nodes[2 * e]), 8), int_field(n2 == k_no_index ? 0 : node_id(n2), 8),
+                        int_field(de.vid[e], 8), real_field(de.scale[e], 16), int_field(de.pf[e], 8),
+                        real_field(de.offset[e], 16)}));
+    }
+    if (dropped) report.omitted.push_back("shells or discrete elements of parts that are not written");
+    auto sets = [&](const char* name, const std::vector<ElementSet>& list) {
+        for (const ElementSet& set : list) {
+            keyword(name);
+            line(card_line({int_field(set.id)}));
+            for (std::size_t i = 0; i < set.elements.size(); i += 8) {
+                std::vector<OutField> f;
+                for (std::size_t k = i; k < std::min(set.elements.size(), i + 8); ++k)
+                    f.push_back(int_field(set.elements[k]));
+                line(card_line(f));
+            }
+        }
+    };
+    const bool all_parts = std::all_of(part_written.begin(), part_written.end(), [](bool b) { return b; });
+    if (all_parts) {
+        sets("SET_SHELL_LIST", m.shell_sets);
+        sets("SET_SOLID", m.solid_sets);
+    } else if (!m.shell_sets.empty() || !m.solid_sets.empty()) {
+        report.omitted.push_back("element sets (some parts are not written: their members could be missing)");
+    }
+}
+
+void Writer::read_only_controls() {
+    if (const ControlSolid& c = m.control_solid; c.given) {
+        keyword("CONTROL_SOLID");
+        line(card_line({int_field(c.esort), int_field(c.fmatrx), int_field(c.niptets), int_field(c.swlocl),
+                        int_field(c.psfail), real_field(c.t10jtol), int_field(c.icoh), int_field(c.tet13k)}));
+        std::vector<OutField> pm;
+        for (int v : c.pm) pm.push_back(int_field(v, 8));
+        line(card_line(pm));
+    }
+    if (const ControlEnergy& c = m.control_energy; c.given) {
+        keyword("CONTROL_ENERGY");
+        line(card_line({int_field(c.hgen), int_field(c.rwen), int_field(c.slnten), int_field(c.rylen),
+                        int_field(c.irgen), int_field(c.maten), int_field(c.drlen), int_field(c.disen)}));
+    }
+    if (const ControlDamping& c = m.control_damping; c.given) {
+        keyword("CONTROL_DAMPING");
+        line(card_line({int_field(c.nrcyck), real_field(c.drtol), real_field(c.drfctr), real_field(c.drterm),
+                        real_field(c.tssfdr), int_field(c.irelal), real_field(c.edttl), int_field(c.idrflg)}));
+    }
+    for (const GlobalDamping& d : m.global_damping) {
+        keyword("DAMPING_GLOBAL");
+        std::vector<OutField> f{int_field(d.curve == k_no_index ? 0 : curve_id(d.curve)), real_field(d.valdmp)};
+        for (real_t v : d.scale) f.push_back(real_field(v));
+        line(card_line(f));
+    }
 }
 
 void Writer::elements(const std::vector<bool>& part_written) {
@@ -339,6 +462,8 @@ std::string deck_text(const Model& model, WriteReport* report) {
     std::vector<bool> part_written;
     w.parts_sections_materials(part_written);
     w.elements(part_written);
+    w.read_only_elements(part_written);
+    w.read_only_controls();
     w.curves();
     w.conditions();
     if (!model.rigid.empty()) w.report.omitted.push_back("rigid bodies (*PART_INERTIA, *CONSTRAINED_*)");

@@ -36,7 +36,9 @@ struct WriteReport {
 };
 
 // The deck text: *KEYWORD, *TITLE, controls, database requests, nodes, parts, sections,
-// materials, elements, curves and functions, constraints, initial velocities, loads, *END.
+// materials, elements, curves and functions, constraints, initial velocities, loads, *END; also
+// the data read but not yet simulated (shells, discrete elements, their sections, element sets,
+// *PART_CONTACT / _AVERAGED, *CONTROL_SOLID / _ENERGY / _DAMPING, *DAMPING_GLOBAL).
 // Not written (listed in `report`): rigid bodies, rigid walls and contact interfaces, per-part
 // hourglass settings, *MAT_SIMPLIFIED_RUBBER/FOAM (its curve is turned into a table on reading).
 std::string deck_text(const Model& model, WriteReport* report = nullptr);

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <utility>
 
 namespace myodyn::material {
@@ -68,6 +67,16 @@ inline void orthogonal_unit(const real_t v[3], real_t u[3]) {
     }
 }
 
+// The largest root t in [sqrt 3, 2] of t^3 - 3 t - 2 a = 0 for a in [0, 1], i.e. 2 cos(acos(a) / 3),
+// without acos and cos: a cubic least-squares fit of that function on [0, 1] (error <= 1.4e-4)
+// and two Newton steps (the root is simple, f' = 3 t^2 - 3 >= 6: error <= 2 ulp, checked on 4001
+// points against the trigonometric form).
+inline real_t largest_smith_root(real_t a) {
+    real_t t = 1.732184864127569 + a * (0.33043043050050336 + a * (-0.08126238740483392 + a * 0.01874941407216504));
+    for (int it = 0; it < 2; ++it) t -= (t * (t * t - 3.0) - 2.0 * a) / (3.0 * (t * t - 1.0));
+    return t;
+}
+
 }  // namespace
 
 SymEigen3 eigen_sym3(const real_t a[6]) {
@@ -91,13 +100,13 @@ SymEigen3 eigen_sym3(const real_t a[6]) {
     const real_t j2 = 0.5 * (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) + d[3] * d[3] + d[4] * d[4] + d[5] * d[5];
     const real_t j3 = d[0] * (d[1] * d[2] - d[4] * d[4]) - d[3] * (d[3] * d[2] - d[4] * d[5]) +
                       d[5] * (d[3] * d[4] - d[1] * d[5]);
-    const real_t q = 3.0 / j2;
-    const real_t cos3 = std::clamp(0.5 * j3 * q * std::sqrt(q), -1.0, 1.0);
-    const real_t theta = std::acos(cos3) / 3.0;  // in [0, pi/3]
-    const real_t radius = 2.0 * std::sqrt(j2 / 3.0);
-    // cos3 >= 0: the largest eigenvalue is the one farthest from the others; else the smallest.
-    const real_t eta = cos3 >= 0 ? radius * std::cos(theta)
-                                 : radius * std::cos(theta + 2.0 * std::numbers::pi / 3.0);
+    // Eigenvalues rs t_k with rs = sqrt(J2 / 3), t_k the roots of t^3 - 3 t - 2 cos3 = 0,
+    // cos3 = J3 / (2 rs^3) (Smith: t_k = 2 cos(acos(cos3) / 3 - 2 pi k / 3)).
+    const real_t rs = std::sqrt(j2 / 3.0);
+    const real_t cos3 = std::clamp(0.5 * j3 / (rs * rs * rs), -1.0, 1.0);
+    // cos3 >= 0: the largest eigenvalue is the one farthest from the others; else the smallest,
+    // which is minus the largest root for -cos3 (the roots change sign with cos3).
+    const real_t eta = cos3 >= 0 ? rs * largest_smith_root(cos3) : -rs * largest_smith_root(-cos3);
 
     real_t v[3], u[3], w[3];
     distinct_eigenvector(d, eta, v);

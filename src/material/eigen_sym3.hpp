@@ -6,12 +6,13 @@
 // doi:10.1016/j.cma.2008.03.031; own implementation):
 //   1. shift by the mean eigenvalue and scale the deviator D by its largest entry, so that the
 //      rest is scale-free and the small-strain case b - I = O(1e-8) loses no digits;
-//   2. the trigonometric (Smith 1961) solution of the deviatoric cubic gives the eigenvalue that
-//      is farthest from the other two; that one is always well conditioned;
+//   2. the deviatoric cubic in Smith's (1961) scaled form t^3 - 3t - 2 cos3a = 0 gives the
+//      eigenvalue that is farthest from the other two (always well conditioned); its root
+//      2 cos(acos(.)/3) is found by a cubic fit and two Newton steps instead of acos and cos;
 //   3. its eigenvector is the largest cross product of two rows of D - eta I (rank 2 there);
 //   4. the other two eigenpairs come from the exact 2x2 problem in the plane orthogonal to it
 //      (one Jacobi rotation), which stays accurate when they are equal or nearly equal.
-// No iteration, no allocation, no NaN for any finite input (identity eigenvectors when D = 0).
+// No open-ended iteration, no allocation, no NaN for any finite input (identity eigenvectors when D = 0).
 #pragma once
 
 #include "core/types.hpp"

@@ -121,6 +121,14 @@ inline void assemble_spectral(const SymEigen3& e, const real_t s[3], real_t p, r
     sigma[2] += p;
 }
 
+// Coefficient of the linear viscous stress the solid kernels add for a law (the *MAT_181 damping
+// coefficient MU, see docs/materials/rubber.md); 0 for laws without one.
+template <class Law>
+real_t viscous_damping_coefficient(const Law& law) {
+    if constexpr (requires { law.damping; }) return law.damping;
+    else return 0;
+}
+
 inline bool all_finite(const real_t sigma[6]) {
     for (int c = 0; c < 6; ++c)
         if (!std::isfinite(sigma[c])) return false;

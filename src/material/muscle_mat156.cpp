@@ -1,5 +1,7 @@
 #include "material/muscle_mat156.hpp"
 
+#include "material/mat156_evaluator.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -61,24 +63,8 @@ ActivationSource mat156_activation(const Mat156Params& p, const Curve* alm_curve
 }
 
 CurveSample sample_curve(const Curve& c, real_t x, index_t& segment) {
-    const std::size_t n = c.x.size();
-    MYODYN_ASSERT(n > 0 && n == c.y.size());
-    if (x <= c.x.front()) {
-        segment = 0;
-        return {c.y.front(), 0};
-    }
-    if (x >= c.x.back()) {
-        segment = static_cast<index_t>(n >= 2 ? n - 2 : 0);
-        return {c.y.back(), 0};
-    }
-    // Here n >= 2 and x.front() < x < x.back(): walk from the cached segment to x[s] <= x < x[s+1].
-    std::size_t s = std::min(static_cast<std::size_t>(std::max<index_t>(segment, 0)), n - 2);
-    while (x < c.x[s]) --s;
-    while (x >= c.x[s + 1]) ++s;
-    segment = static_cast<index_t>(s);
-    const real_t dx = c.x[s + 1] - c.x[s];
-    const real_t w = (x - c.x[s]) / dx;  // same arithmetic as Curve::evaluate
-    return {c.y[s] + w * (c.y[s + 1] - c.y[s]), (c.y[s + 1] - c.y[s]) / dx};
+    MYODYN_ASSERT(!c.x.empty() && c.x.size() == c.y.size());
+    return sample_curve(CurveView(c), x, segment);
 }
 
 namespace {
@@ -124,71 +110,41 @@ Mat156::State Mat156::initial_state(real_t t0) const {
 }
 
 Mat156::Response Mat156::evaluate(const Kinematics& k, const State& in, State& out) const {
-    State next = in;  // `in` may alias `out`
-    const Mat156Params& p = params;
     MYODYN_ASSERT(k.initial_length > 0 && k.area > 0);
-    const real_t l_orig = original_length(k.initial_length);
-    const real_t inv_l = 1 / l_orig;
-
-    Response r;
-    r.stretch = k.length * inv_l;
-    r.strain_rate = k.length_rate * inv_l;
-
+    State next = in;  // `in` may alias `out`
     next.activation = activation.advance(in.activation, k.time);
-    const real_t a = next.activation.activation;
-    r.activation = a;
-
-    // eps_bar = eps_dot / (SRM s); s = SFR(lambda or a), validated > 0.
-    real_t rate_scale = 1;
-    if (curves.sfr != nullptr) {
-        const real_t at = p.sfr_abscissa == Mat156SfrAbscissa::stretch ? r.stretch : a;
-        rate_scale = sample_curve(*curves.sfr, at, next.sfr_segment).value;
-    }
-    const real_t max_rate = p.srm * rate_scale;
-    r.normalized_strain_rate = max_rate > 0 ? r.strain_rate / max_rate : 0;
-
-    CurveSample f{1, 0}, g{1, 0}, h{0, 0};
-    if (curves.svs != nullptr) f = sample_curve(*curves.svs, r.stretch, next.svs_segment);
-    if (curves.svr != nullptr)
-        g = sample_curve(*curves.svr, r.normalized_strain_rate, next.svr_segment);
-    if (curves.ssp != nullptr) {
-        h = sample_curve(*curves.ssp, r.stretch, next.ssp_segment);
-    } else if (p.ssp == 0) {
-        h = {hill::passive_exponential(r.stretch, p.ssm, p.cer),
-             hill::passive_exponential_slope(r.stretch, p.ssm, p.cer)};
-    }
-    r.f_length = f.value;
-    r.f_velocity = g.value;
-    r.f_passive = h.value;
-
-    // F = A [PIS a f g + PIS h + DMP eps_dot]
-    r.active_force = k.area * p.pis * a * f.value * g.value;
-    r.passive_force = k.area * p.pis * h.value;
-    r.damping_force = k.area * p.dmp * r.strain_rate;
-    r.force = r.active_force + r.passive_force + r.damping_force;
-
-    // dF/dL = (A/l_orig) |PIS| (a |f'| g + |h'|), an upper bound through the absolute values (the
-    // descending limb has f' < 0); floored so that a slack muscle keeps a finite stable step.
-    const real_t pis = std::fabs(p.pis);
-    const real_t tangent = k.area * inv_l * pis * (a * std::fabs(f.slope) * std::fabs(g.value) +
-                                                   std::fabs(h.slope));
-    r.stiffness = std::max(tangent, stiffness_floor(l_orig, k.area));
-    // dF/d(dL/dt) = (A/l_orig) (DMP + |PIS| a f |g'| / (SRM s))
-    const real_t velocity_slope =
-        max_rate > 0 ? pis * a * std::fabs(f.value) * std::fabs(g.slope) / max_rate : 0;
-    r.damping = k.area * inv_l * (p.dmp + velocity_slope);
-
+    const real_t inv_l = params.initial_stretch() / k.initial_length;  // 1/l_orig
+    const Response r = Mat156Evaluator(*this).respond(k.length * inv_l, k.length_rate * inv_l,
+                                                      next.activation.activation, k.area, inv_l, next);
     out = next;
     return r;
 }
 
-real_t truss_critical_time_step(real_t stiffness, real_t damping, real_t element_mass) {
-    MYODYN_ASSERT(stiffness > 0 && element_mass > 0 && damping >= 0);
-    const real_t mu = 0.25 * element_mass;
-    const real_t omega = std::sqrt(stiffness / mu);
-    const real_t xi = damping / (2 * std::sqrt(stiffness * mu));
-    // sqrt(1 + xi^2) - xi written without cancellation for large xi
-    return (2 / omega) / (std::sqrt(1 + xi * xi) + xi);
+Mat156Evaluator::Mat156Evaluator(const Mat156& law) {
+    const Mat156Params& p = law.params;
+    const Mat156Curves& c = law.curves;
+    if (c.sfr != nullptr) sfr_ = CurveView(*c.sfr), has_sfr_ = true;
+    if (c.svs != nullptr) svs_ = CurveView(*c.svs), has_svs_ = true;
+    if (c.svr != nullptr) svr_ = CurveView(*c.svr), has_svr_ = true;
+    sfr_on_stretch_ = p.sfr_abscissa == Mat156SfrAbscissa::stretch;
+    if (c.ssp != nullptr) {
+        ssp_ = CurveView(*c.ssp);
+        passive_ = Passive::curve;
+    } else if (p.ssp == 0) {
+        passive_ = Passive::exponential;
+    }
+    pis_ = p.pis;
+    abs_pis_ = std::fabs(p.pis);
+    dmp_ = p.dmp;
+    srm_ = p.srm;
+    inv_srm_ = p.srm > 0 ? 1 / p.srm : 0;
+    floor_coef_ = abs_pis_ / (p.ssm > 0 ? p.ssm : 1);
+    cer_ = p.cer;
+    if (passive_ == Passive::exponential) {
+        inv_ssm_ = 1 / p.ssm;  // validated > 0 with SSP = 0
+        cer_over_ssm_ = p.cer / p.ssm;
+        inv_expm1_cer_ = p.cer != 0 ? 1 / std::expm1(p.cer) : 0;
+    }
 }
 
 }  // namespace myodyn::material

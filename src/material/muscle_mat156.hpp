@@ -42,9 +42,11 @@
 // | 2    | SSP   | curve         | < 0 curve; 0 exponential; > 0 none | 0       | passive force vs stretch         |
 #pragma once
 
+#include <cmath>
 #include <optional>
 
 #include "core/curve.hpp"
+#include "core/error.hpp"  // MYODYN_ASSERT
 #include "core/types.hpp"
 #include "material/activation.hpp"
 #include "material/hill_curves.hpp"
@@ -102,7 +104,9 @@ struct CurveSample {
 };
 
 // Curve::evaluate with a cached segment: the search starts at `segment` (updated), so the cost is
-// O(1) when the abscissa moves little between calls. Returns exactly Curve::evaluate(x).
+// O(1) when the abscissa moves little between calls. The value equals Curve::evaluate(x) to
+// round-off (one reciprocal of the segment width serves value and slope; see CurveView in
+// material/mat156_evaluator.hpp, the inline form the kernel uses).
 CurveSample sample_curve(const Curve& c, real_t x, index_t& segment);
 
 struct Mat156 {
@@ -169,6 +173,12 @@ struct Mat156 {
 // stiffness k > 0 and damping coefficient c >= 0: the relative mode has reduced mass mu = m/4,
 // omega = sqrt(k/mu), xi = c/(2 sqrt(k mu)), dt = (2/omega)(sqrt(1 + xi^2) - xi).
 // For c = 0 and k = E A/L this is L/sqrt(E/rho), the elastic truss step.
-real_t truss_critical_time_step(real_t stiffness, real_t damping, real_t element_mass);
+// Evaluated as dt = 4 mu/(sqrt(4 k mu + c^2) + c) = m/(sqrt(k m + c^2) + c): the same number
+// (multiply out (2/omega)/(sqrt(1 + xi^2) + xi)), one square root and one division, and no
+// cancellation for large xi.
+inline real_t truss_critical_time_step(real_t stiffness, real_t damping, real_t element_mass) {
+    MYODYN_ASSERT(stiffness > 0 && element_mass > 0 && damping >= 0);
+    return element_mass / (std::sqrt(stiffness * element_mass + damping * damping) + damping);
+}
 
 }  // namespace myodyn::material

@@ -12,6 +12,8 @@
 //   LS-DYNA Keyword User's Manual Vol. II, *MAT_SIMPLIFIED_RUBBER/FOAM (card layout).
 // The formulation below is our own implementation of that idea; see docs/materials/rubber.md for
 // where it may differ from LS-DYNA (volumetric term, damping MU, rate tables, hysteresis).
+// MU: the element kernels add sigma_v = MU rho c L D (rho current density, c the element's wave
+// speed, L its time-step length, D the mid-step rate of deformation), booked as damping energy.
 //
 // Energy per reference volume, with lb_k = J^(-1/3) lambda_k and x_k = ln lb_k (sum_k x_k = 0):
 //   W = sum_k w(x_k) + KM (J - 1 - ln J),   w(x) = int_0^x f(s) ds
@@ -43,7 +45,7 @@ namespace myodyn::material {
 // | 1    | MID     | -        | id               | -       | material id                                   |
 // | 1    | RO      | mass/L^3 | > 0              | -       | reference density                             |
 // | 1    | KM      | stress   | > 0              | -       | linear bulk modulus                           |
-// | 1    | MU      | -        | >= 0             | 0.1     | damping coefficient (read, NOT applied: open point) |
+// | 1    | MU      | -        | >= 0             | 0.1     | damping coefficient: viscous stress MU rho c L D (element kernels; docs/materials/rubber.md) |
 // | 1    | G       | stress   | 0                | 0       | frictional damping modulus (not supported)    |
 // | 1    | SIGF    | stress   | 0                | 0       | frictional damping limit (not supported)      |
 // | 1    | REF     | -        | 0                | 0       | initial foam reference geometry (not supported) |
@@ -90,6 +92,7 @@ struct SimplifiedRubber {
     real_t shear = 0;             // small-strain shear modulus f'(0) / 2 = E / 3 of the curve
     real_t bulk = 0;              // KM
     real_t density = 0;           // RO
+    real_t damping = 0;           // MU: the element kernels add the viscous stress MU rho c L D
     Prony prony;
 
     // Builds the table from the force-deflection curve (abscissae increasing). Precondition:

@@ -78,7 +78,10 @@ protected:
             out += fmt::format("{},{},{},,,,,,,,", num(s.time), m.blocks[us(b)].element_ids[us(e)], num(bs.stress[us(e)]));
             if (muscle_) {
                 const bool is_muscle = bs.muscle.size() >= nm * (us(e) + 1);
-                for (std::size_t k = 0; k < nm; ++k) out += "," + (is_muscle ? num(bs.muscle[nm * us(e) + k]) : std::string());
+                for (std::size_t k = 0; k < nm; ++k) {
+                    out += ',';
+                    if (is_muscle) out += num(bs.muscle[nm * us(e) + k]);
+                }
             }
             out += "\n";
         }

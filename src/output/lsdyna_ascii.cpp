@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
+#include <limits>
 #include <variant>
 
 #include <fmt/format.h>
@@ -39,7 +40,8 @@ std::string glstat_line(const std::string& label, const std::string& value) {
 
 class GlstatAscii final : public HistoryFile {
 public:
-    using HistoryFile::HistoryFile;
+    GlstatAscii(const std::string& dir, real_t interval, const Workspace* ws)
+        : HistoryFile(dir, "glstat", interval), ws_(ws) {}
 
 protected:
     std::string header(const Model& m) override { return file_header(m); }
@@ -52,14 +54,22 @@ protected:
             for (std::size_t j = 0; j < 3; ++j) mv[j] += s.mass[n] * velocity_at_time(s, 3 * n + j);
         }
         const auto val = [](real_t v) { return e(v, 14, 5); };
-        std::string b = fmt::format("\n\n dt of cycle{:8d}\n", s.cycle);
+        DtControl control;
+        if (ws_ != nullptr) control = find_dt_control(m, s, *ws_);
+        std::string b = glstat_dt_line(m, s, ws_ != nullptr ? &control : nullptr);
         b += glstat_line("time", val(s.time));
         b += glstat_line("time step", val(s.dt));
         b += glstat_line("kinetic energy", val(en.kinetic));
         b += glstat_line("internal energy", val(en.internal));
+        // Energies::contact = penalty contact + rigid walls (glstat.csv's contact column); here
+        // they are apart: the walls' energy on the stonewall line, the contact's on the sliding
+        // interface line, so that the lines still add up to the total. The walls keep one energy
+        // for all of them (RigidWallState::energy): with several walls it is one line without wall#.
+        if (!m.rigid_walls.empty())
+            b += glstat_line("stonewall energy", val(s.walls.energy) + (m.rigid_walls.size() == 1 ? " wall# 1" : ""));
         b += glstat_line("hourglass energy ", val(en.hourglass));
         b += glstat_line("system damping energy", val(en.damping));
-        b += glstat_line("sliding interface energy", val(en.contact));
+        b += glstat_line("sliding interface energy", val(en.contact - s.walls.energy));
         b += glstat_line("external work", val(en.external_work));
         b += glstat_line("total energy", val(en.total));
         b += glstat_line("total energy / initial energy", val(en.energy_ratio));
@@ -89,6 +99,7 @@ private:
         has_last_ = true;
         return ns;
     }
+    const Workspace* ws_;
     std::chrono::steady_clock::time_point last_;
     std::int64_t last_cycle_ = 0;
     bool has_last_ = false;
@@ -204,9 +215,41 @@ protected:
     }
 };
 
+// matsum. With the Workspace, each part's internal and hourglass energy is the sum over the run
+// of its blocks' per-task stress and hourglass work (Workspace::task_internal, task_hourglass,
+// read after every cycle: a task lies in one block, a block in one part), so the parts add up to
+// glstat's totals for every material law. The sums are part of the checkpoint record.
 class MatsumAscii final : public HistoryFile {
 public:
-    using HistoryFile::HistoryFile;
+    MatsumAscii(const std::string& dir, real_t interval, const Model& m, const Workspace* ws)
+        : HistoryFile(dir, "matsum", interval), ws_(ws) {
+        if (ws_ != nullptr) work_.assign(2 * m.parts.size(), 0);
+    }
+    void on_start(const Model& m, const State& s) override {
+        if (!resumed_) last_cycle_ = s.cycle;
+        HistoryFile::on_start(m, s);
+    }
+    void on_cycle(const Model& m, const State& s) override {
+        add_work(m, s);
+        HistoryFile::on_cycle(m, s);
+    }
+    void on_finish(const Model& m, const State& s, solver::RunStatus status) override {
+        add_work(m, s);  // an unstable run stops before the observers see its last cycle
+        HistoryFile::on_finish(m, s, status);
+    }
+    void save_resume(ByteWriter& w) const override {
+        HistoryFile::save_resume(w);
+        w.put<std::int64_t>(last_cycle_);
+        w.put<std::uint64_t>(work_.size());
+        for (real_t v : work_) w.put(v);
+    }
+    void restore_resume(ByteReader& r) override {
+        HistoryFile::restore_resume(r);
+        last_cycle_ = r.get<std::int64_t>();
+        work_.assign(r.get<std::uint64_t>(), 0);
+        for (real_t& v : work_) v = r.get<real_t>();
+        resumed_ = true;
+    }
 
 protected:
     std::string header(const Model& m) override {
@@ -219,7 +262,7 @@ protected:
         return h + "{END LEGEND}\n";
     }
     std::string rows(const Model& m, const State& s) override {
-        const std::vector<PartSums> sums = compute_part_sums(m, s);
+        const std::vector<PartSums> sums = compute_part_sums(m, s, ws_ != nullptr ? &work_ : nullptr);
         std::string b = fmt::format("\n\n time ={}\n", e(s.time, 13, 4));
         for (std::size_t p = 0; p < sums.size(); ++p) {
             const PartSums& q = sums[p];
@@ -229,6 +272,80 @@ protected:
                              e(q.momentum[1], 13, 4), e(q.momentum[2], 13, 4));
             b += fmt::format("                         hgeng={}     +mass={}\n", e(q.hourglass, 13, 4),
                              e(q.added_mass, 13, 4));
+        }
+        return b;
+    }
+
+private:
+    // Adds the work of the cycle the Workspace holds, once per cycle.
+    void add_work(const Model& m, const State& s) {
+        if (ws_ == nullptr || s.cycle == last_cycle_ || ws_->task_internal.size() != ws_->tasks.size()) return;
+        for (std::size_t i = 0; i < ws_->tasks.size(); ++i) {
+            const std::size_t p = us(m.blocks[us(ws_->tasks[i].block)].part);
+            work_[2 * p] += ws_->task_internal[i];
+            work_[2 * p + 1] += ws_->task_hourglass[i];
+        }
+        last_cycle_ = s.cycle;
+    }
+    const Workspace* ws_;
+    std::vector<real_t> work_;  // (n_parts x 2) stress work, hourglass work since t = 0
+    std::int64_t last_cycle_ = 0;
+    bool resumed_ = false;
+};
+
+// rcforc: per interface, the slave side's line, then the master side's (the contact force on
+// that side's nodes, rcforc.csv's values). The contact does not report the mass of the nodes in
+// contact: the mass field is 0. Single-surface contacts get LS-DYNA's note line instead.
+class RcforcAscii final : public HistoryFile {
+public:
+    using HistoryFile::HistoryFile;
+
+protected:
+    std::string header(const Model& m) override {
+        std::string h = file_header(m);
+        bool titled = false;
+        for (const auto& c : m.contact.interfaces) titled = titled || !c.title.empty();
+        if (!titled) return h;
+        h += "\n{BEGIN LEGEND}\n Entity #        Title\n";
+        for (const auto& c : m.contact.interfaces) h += fmt::format("{:9d}     {:.70}\n", c.id, c.title);
+        return h + "{END LEGEND}\n\n";
+    }
+    std::string rows(const Model& m, const State& s) override {
+        std::string b;
+        for (std::size_t i = 0; i < m.contact.interfaces.size() && i < s.contact.resultants.size(); ++i) {
+            const auto& c = m.contact.interfaces[i];
+            if (c.type == contact::ContactType::single_surface) {
+                b += fmt::format(" interface number, {:9d},is single surface-resultants are undefined\n", c.id);
+                continue;
+            }
+            const auto& r = s.contact.resultants[i];
+            for (const auto& [side, f] : {std::pair{"slave ", &r.slave}, std::pair{"master", &r.master}})
+                b += fmt::format("  {}{:11d} time{}  x {}  y {}  z {} mass {}\n", side, c.id, e(s.time, 12, 5),
+                                 e((*f)[0], 12, 5), e((*f)[1], 12, 5), e((*f)[2], 12, 5), e(0, 12, 5));
+        }
+        return b;
+    }
+};
+
+// rwforc: the column header once, then per wall and output time
+// "%12.5E%8d%15.6E%15.6E%15.6E%15.6E": time, wall id, normal force (along the wall normal, the
+// side the structure stays on), x, y, z force of the wall on the structure (rwforc.csv's values).
+class RwforcAscii final : public HistoryFile {
+public:
+    using HistoryFile::HistoryFile;
+
+protected:
+    std::string header(const Model& m) override {
+        return file_header(m) + "\n\n    time       wall#   normal-force    x-force        y-force        z-force\n";
+    }
+    std::string rows(const Model& m, const State& s) override {
+        std::string b;
+        for (std::size_t w = 0; w < m.rigid_walls.size() && w < s.walls.constraint_force.size(); ++w) {
+            const auto f = contact::rigid_wall_force(s.walls, w);
+            const auto& n = m.rigid_walls[w].normal;
+            const real_t fn = f[0] * n[0] + f[1] * n[1] + f[2] * n[2];
+            b += fmt::format("{}{:8d}{}{}{}{}\n", e(s.time, 12, 5), m.rigid_walls[w].id, e(fn, 15, 6), e(f[0], 15, 6),
+                             e(f[1], 15, 6), e(f[2], 15, 6));
         }
         return b;
     }
@@ -255,8 +372,60 @@ real_t elastic_energy(const Model& m, const ElementBlock& blk, const BlockState&
 
 real_t ascii_value(real_t v) { return std::fabs(v) < 1e-99 ? 0.0 : v; }
 
-std::vector<PartSums> compute_part_sums(const Model& m, const State& s) {
+std::vector<real_t> elastic_part_energy(const Model& m, const State& s) {
+    std::vector<real_t> out(m.parts.size(), 0);
+    for (std::size_t b = 0; b < m.blocks.size(); ++b)
+        for (std::size_t e = 0; e < us(m.blocks[b].n_elements); ++e)
+            out[us(m.blocks[b].part)] += elastic_energy(m, m.blocks[b], s.blocks[b], e);
+    return out;
+}
+
+DtControl find_dt_control(const Model& m, const State& s, const Workspace& ws) {
+    DtControl out;
+    real_t best = std::numeric_limits<real_t>::infinity();
+    const bool scaled = m.control.dt2ms != 0;
+    for (std::size_t b = 0; b < m.blocks.size() && b < ws.elem_dt.size(); ++b) {
+        const std::vector<real_t>& dt = ws.elem_dt[b];
+        const BlockState& bs = s.blocks[b];
+        for (std::size_t e = 0; e < dt.size(); ++e) {
+            real_t d = dt[e];
+            if (!std::isfinite(d)) continue;  // rigid elements
+            // Mass scaling: the element's step with its added mass (solver's apply_mass_scaling).
+            if (scaled && bs.mass[e] > 0) d *= std::sqrt((bs.mass[e] + bs.added_mass[e]) / bs.mass[e]);
+            if (d < best) {
+                best = d;
+                out.block = static_cast<index_t>(b);
+                out.element = static_cast<index_t>(e);
+            }
+        }
+    }
+    if (m.control.dt_max_curve != k_no_index &&
+        m.curves[us(m.control.dt_max_curve)].evaluate(s.time) < m.control.tssfac * best)
+        out.curve = true;
+    return out;
+}
+
+std::string glstat_dt_line(const Model& m, const State& s, const DtControl* c) {
+    if (c == nullptr || (c->block == k_no_index && !c->curve)) return fmt::format("\n\n dt of cycle{:8d}\n\n", s.cycle);
+    if (c->curve) return fmt::format("\n\n dt of cycle{:8d} is controlled by load curve\n\n", s.cycle);
+    const ElementBlock& blk = m.blocks[us(c->block)];
+    // LS-DYNA's element type names: trusses are beam elements there.
+    const char* type = blk.type == ElementType::truss ? "beam" : "solid";
+    return fmt::format("\n\n dt of cycle{:8d} is controlled by {:<10}{:10d} of part{:10d}\n\n", s.cycle, type,
+                       blk.element_ids[us(c->element)], part_id_of(m, blk));
+}
+
+std::vector<PartSums> compute_part_sums(const Model& m, const State& s, const std::vector<real_t>* work) {
     std::vector<PartSums> sums(m.parts.size());
+    if (work != nullptr && work->size() == 2 * sums.size()) {
+        for (std::size_t p = 0; p < sums.size(); ++p) {
+            sums[p].internal = (*work)[2 * p];
+            sums[p].hourglass = (*work)[2 * p + 1];
+        }
+    } else {
+        const std::vector<real_t> elastic = elastic_part_energy(m, s);
+        for (std::size_t p = 0; p < sums.size(); ++p) sums[p].internal = elastic[p];
+    }
     // Lumped mass each node receives from all elements: the denominator of the parts' shares.
     std::vector<real_t> node_share(us(m.n_nodes()), 0);
     for (std::size_t b = 0; b < m.blocks.size(); ++b) {
@@ -273,7 +442,6 @@ std::vector<PartSums> compute_part_sums(const Model& m, const State& s) {
         PartSums& q = sums[us(blk.part)];
         const int npe = blk.nodes_per_element;
         for (std::size_t e = 0; e < us(blk.n_elements); ++e) {
-            q.internal += elastic_energy(m, blk, bs, e);
             q.added_mass += bs.added_mass[e];
             for (int c = 0; c < npe; ++c) {
                 const std::size_t n = us(blk.nodes[e * us(npe) + us(c)]);
@@ -292,18 +460,21 @@ std::vector<PartSums> compute_part_sums(const Model& m, const State& s) {
 }
 
 std::vector<std::unique_ptr<OutputWriter>> make_ascii_histories(const Model& m, const std::string& dir,
-                                                                real_t end_time) {
+                                                                real_t end_time, const Workspace* ws) {
     std::vector<std::unique_ptr<OutputWriter>> out;
     const auto& o = m.output;
     const real_t glstat_dt = glstat_interval(m, end_time);
-    out.push_back(std::make_unique<GlstatAscii>(dir, "glstat", glstat_dt));
+    out.push_back(std::make_unique<GlstatAscii>(dir, glstat_dt, ws));
     if (o.nodout_dt > 0 && !o.history_nodes.empty())
         out.push_back(std::make_unique<NodoutAscii>(dir, "nodout", o.nodout_dt));
     if (o.elout_dt > 0 && (!o.history_beams.empty() || !o.history_solids.empty()))
         out.push_back(std::make_unique<EloutAscii>(dir, o.elout_dt, m));
     if (o.spcforc_dt > 0 && !m.constraints.empty())
         out.push_back(std::make_unique<SpcforcAscii>(dir, "spcforc", o.spcforc_dt));
-    if (o.matsum_dt > 0 && !m.parts.empty()) out.push_back(std::make_unique<MatsumAscii>(dir, "matsum", o.matsum_dt));
+    if (o.matsum_dt > 0 && !m.parts.empty()) out.push_back(std::make_unique<MatsumAscii>(dir, o.matsum_dt, m, ws));
+    if (o.rcforc_dt > 0 && !m.contact.empty()) out.push_back(std::make_unique<RcforcAscii>(dir, "rcforc", o.rcforc_dt));
+    if (o.rwforc_dt > 0 && !m.rigid_walls.empty())
+        out.push_back(std::make_unique<RwforcAscii>(dir, "rwforc", o.rwforc_dt));
     return out;
 }
 

@@ -1,6 +1,7 @@
 #include "output/plots.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <limits>
 #include <cstdlib>
@@ -71,7 +72,8 @@ std::string label(const std::string& what, const std::string& unit) {
 class Plotter {
 public:
     Plotter(const PlotRequest& r, PlotReport& report)
-        : req_(r), report_(report), units_(unit_system(r.units)), plots_(fs::path(r.dir) / "plots") {
+        : req_(r), report_(report), units_(r.units.empty() ? recorded_units(r.dir) : unit_system(r.units)),
+          plots_(fs::path(r.dir) / "plots") {
         fs::create_directories(plots_ / "data");
         terminal_ = std::system(fmt::format("{} -e 'set terminal pngcairo' >/dev/null 2>&1",
                                             shell_quote(r.gnuplot)).c_str()) == 0
@@ -162,6 +164,7 @@ public:
             return curves;
         };
         const std::string xl = "set xlabel " + quote(label("time", units_.time)) + "\n";
+        muscle(t);
         if (!truss.empty())
             draw("truss_force", xl + fmt::format("set title {}\nset ylabel {}\nplot {}\n", quote("Truss axial force - " + title_),
                                                  quote(label("axial force", units_.force)), series(truss, "truss", 2)));
@@ -175,8 +178,85 @@ public:
                      "unset multiplot\n");
     }
 
+    // Contact interface resultants (rcforc.csv: one curve per interface side and component) and
+    // rigid-wall forces (rwforc.csv).
+    void contact() {
+        Table rc, rw;
+        const bool has_rc = read_table((fs::path(req_.dir) / "rcforc.csv").string(), rc);
+        const bool has_rw = read_table((fs::path(req_.dir) / "rwforc.csv").string(), rw);
+        if (!has_rc && !has_rw)
+            return skip("contact: no rcforc.csv or rwforc.csv in " + req_.dir +
+                        " (the deck has no *DATABASE_RCFORC / *DATABASE_RWFORC)");
+        const std::string xl = "set xlabel " + quote(label("time", units_.time)) + "\n";
+        const std::string yl = "set ylabel " + quote(label("force", units_.force)) + "\n";
+        if (has_rc) {
+            // The side column is a word (slave / master): read the rows as text.
+            std::map<std::string, std::string> series;
+            std::ifstream in(fs::path(req_.dir) / "rcforc.csv");
+            std::string line;
+            std::getline(in, line);
+            while (std::getline(in, line)) {
+                std::vector<std::string> f;
+                std::stringstream ls(line);
+                for (std::string x; std::getline(ls, x, ',');) f.push_back(x);
+                if (f.size() == 6) series[f[1] + "_" + f[2]] += f[0] + " " + f[3] + " " + f[4] + " " + f[5] + "\n";
+            }
+            std::string curves;
+            for (const auto& [key, text] : series) {
+                const std::string data = (plots_ / "data" / fmt::format("contact_{}.dat", key)).string();
+                write_file_atomically(data, text);
+                for (int c = 0; c < 3; ++c)
+                    curves += fmt::format("{}{} using 1:{} w l lw 2 t 'contact {} {}'", curves.empty() ? "" : ", ",
+                                          quote(data), c + 2, key, "xyz"[c]);
+            }
+            if (!curves.empty())
+                draw("contact_force", xl + yl + fmt::format("set title {}\nplot {}\n",
+                                                            quote("Contact forces - " + title_), curves));
+        }
+        if (has_rw && !rw.rows.empty()) {
+            std::map<id_t, std::string> walls;
+            for (const auto& row : rw.rows)
+                walls[static_cast<id_t>(row[1])] += fmt::format("{} {} {} {}\n", row[0], row[2], row[3], row[4]);
+            std::string curves;
+            for (const auto& [id, text] : walls) {
+                const std::string data = (plots_ / "data" / fmt::format("wall_{}.dat", id)).string();
+                write_file_atomically(data, text);
+                for (int c = 0; c < 3; ++c)
+                    curves += fmt::format("{}{} using 1:{} w l lw 2 t 'wall {} {}'", curves.empty() ? "" : ", ",
+                                          quote(data), c + 2, id, "xyz"[c]);
+            }
+            draw("wall_force", xl + yl + fmt::format("set title {}\nplot {}\n", quote("Rigid-wall forces - " + title_),
+                                                     curves));
+        }
+    }
+
 private:
     void skip(const std::string& why) { report_.skipped.push_back(why); }
+
+    // *MAT_156 history trusses (elout.csv's muscle columns): activation and total force.
+    void muscle(const Table& t) {
+        const int act = t.column("activation"), force = t.column("total_force");
+        if (act < 0 || force < 0) return;
+        std::map<id_t, std::string> rows;
+        for (const auto& row : t.rows)
+            if (!std::isnan(row[static_cast<std::size_t>(act)]))
+                rows[static_cast<id_t>(row[1])] += fmt::format("{} {} {}\n", row[0], row[static_cast<std::size_t>(act)],
+                                                               row[static_cast<std::size_t>(force)]);
+        if (rows.empty()) return;
+        std::string a, f;
+        for (const auto& [id, text] : rows) {
+            const std::string data = (plots_ / "data" / fmt::format("muscle_{}.dat", id)).string();
+            write_file_atomically(data, text);
+            a += fmt::format("{}{} using 1:2 w l lw 2 t 'truss {}'", a.empty() ? "" : ", ", quote(data), id);
+            f += fmt::format("{}{} using 1:3 w l lw 2 t 'truss {}'", f.empty() ? "" : ", ", quote(data), id);
+        }
+        draw("muscle", "set multiplot layout 2,1\nset xlabel " + quote(label("time", units_.time)) + "\n" +
+                           fmt::format("set title {}\nset ylabel 'activation'\nplot {}\n",
+                                       quote("Muscle activation - " + title_), a) +
+                           fmt::format("set title {}\nset ylabel {}\nplot {}\n", quote("Muscle force - " + title_),
+                                       quote(label("total force", units_.force)), f) +
+                           "unset multiplot\n");
+    }
 
     // Writes NAME.gp and runs it into NAME.png (through a temporary file and a rename).
     void draw(const std::string& name, const std::string& body) {
@@ -235,18 +315,50 @@ UnitSystem unit_system(const std::string& name) {
 
 std::string known_unit_systems() { return "mm-ms-kg, mm-s-t, mm-ms-g, m-s-kg"; }
 
+UnitSystem unit_system_from_names(const std::string& length, const std::string& time, const std::string& mass) {
+    const auto lower = [](std::string x) {
+        for (char& c : x) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+        return x;
+    };
+    const std::string l = lower(length), m = lower(mass);
+    std::string t = lower(time);
+    if (t == "sec" || t == "second") t = "s";
+    if (t == "micro_s") t = "us";
+    const std::string ton = m == "mtrc_ton" ? "t" : m;
+    static const std::map<std::string, std::string> k_named = {
+        {"mm ms kg", "mm-ms-kg"}, {"mm s t", "mm-s-t"}, {"mm ms g", "mm-ms-g"}, {"m s kg", "m-s-kg"}};
+    if (const auto it = k_named.find(l + " " + t + " " + ton); it != k_named.end()) return unit_system(it->second);
+    if (l.empty() || t.empty() || m.empty()) return {};
+    const std::string v = l + "/" + t, a = l + "/" + t + "^2";
+    return {t, l, v, a, m + "*" + a, m + "/(" + l + "*" + t + "^2)", m + "*" + l + "^2/" + t + "^2"};
+}
+
+UnitSystem recorded_units(const std::string& dir) {
+    std::ifstream in(fs::path(dir) / "run.log");
+    std::string found;
+    for (std::string line; std::getline(in, line);)
+        if (line.rfind("units: ", 0) == 0) found = line.substr(7);
+    std::stringstream ss(found);
+    std::string length, time, mass;
+    ss >> length >> time >> mass;
+    return unit_system_from_names(length, time, mass);
+}
+
 PlotReport make_plots(const PlotRequest& r) {
     if (!fs::is_directory(r.dir)) throw PlotError(fmt::format("'{}' is not a folder", r.dir));
     if (!fs::exists(fs::path(r.dir) / "glstat.csv"))
         throw PlotError(fmt::format("'{}' holds no run output (no glstat.csv)", r.dir));
-    static const char* k_what[] = {"energy", "nodes", "elements", "all"};
+    static const char* k_what[] = {"energy", "nodes", "elements", "contact", "all"};
     if (std::find(std::begin(k_what), std::end(k_what), r.what) == std::end(k_what))
-        throw PlotError(fmt::format("--what {}: expected energy, nodes, elements or all", r.what));
+        throw PlotError(fmt::format("--what {}: expected energy, nodes, elements, contact or all", r.what));
     PlotReport report;
     Plotter p(r, report);
     if (r.what == "energy" || r.what == "all") p.energy();
     if (r.what == "nodes" || r.what == "all" || !r.nodes.empty()) p.nodes();
     if (r.what == "elements" || r.what == "all") p.elements();
+    if (r.what == "contact" || (r.what == "all" && (fs::exists(fs::path(r.dir) / "rcforc.csv") ||
+                                                    fs::exists(fs::path(r.dir) / "rwforc.csv"))))
+        p.contact();
     return report;
 }
 

@@ -6,6 +6,11 @@
 //   node_<id>.png      displacement and velocity components of a history node (nodout.csv)
 //   truss_force.png    axial force of the history trusses (elout.csv)
 //   solid_stress.png   von Mises stress and pressure of the history solids (elout.csv)
+//   muscle.png         activation and total force of the *MAT_156 history trusses (elout.csv)
+//   contact_force.png  contact interface resultants per side (rcforc.csv)
+//   wall_force.png     rigid-wall forces (rwforc.csv)
+// Axis labels carry units from --units, else from the *CONTROL_UNITS names the run recorded in
+// run.log (line "units: LENGTH TIME MASS TEMP"), else none.
 #pragma once
 
 #include <stdexcept>
@@ -24,6 +29,12 @@ struct UnitSystem {
 UnitSystem unit_system(const std::string& name);
 // The names unit_system accepts, for help texts.
 std::string known_unit_systems();
+// Labels from *CONTROL_UNITS names (LENGTH m mm cm in ft, TIME sec ms min hr micro_s, MASS kg g
+// ton mtrc_ton lb oz): one of the named systems when they match it (mm ms kg = mm-ms-kg), else
+// derived labels such as "kg*mm/ms^2" for force.
+UnitSystem unit_system_from_names(const std::string& length, const std::string& time, const std::string& mass);
+// The units a run recorded in DIR/run.log ("units: mm ms kg k"); empty labels when none.
+UnitSystem recorded_units(const std::string& dir);
 
 class PlotError : public std::runtime_error {
 public:
@@ -32,9 +43,9 @@ public:
 
 struct PlotRequest {
     std::string dir;                // the run's output folder
-    std::string what = "all";       // energy | nodes | elements | all
+    std::string what = "all";       // energy | nodes | elements | contact | all
     std::vector<id_t> nodes;        // empty: every node in nodout.csv (at most 8)
-    std::string units;              // unit system name, "" = none
+    std::string units;              // unit system name, "" = the units run.log records (or none)
     std::string gnuplot = "gnuplot";
 };
 

@@ -21,6 +21,11 @@ void RunLog::resume() {
     if (!text_.empty() && text_.back() != '\n') text_ += '\n';
 }
 
+std::string units_log_line(const ControlSettings& c) {
+    if (c.unit_length.empty() && c.unit_time.empty() && c.unit_mass.empty()) return {};
+    return "units: " + c.unit_length + " " + c.unit_time + " " + c.unit_mass + " " + c.unit_temperature;
+}
+
 std::string local_timestamp() {
     const std::time_t now = std::time(nullptr);
     char buf[32] = "";

@@ -5,6 +5,8 @@
 
 #include <string>
 
+#include "core/model.hpp"
+
 namespace myodyn::output {
 
 class RunLog {
@@ -19,6 +21,10 @@ public:
 private:
     std::string path_, text_;
 };
+
+// The run.log line recording *CONTROL_UNITS, "units: LENGTH TIME MASS TEMP" (read back by
+// `myodyn plot`, plots.hpp recorded_units); "" when the deck has no *CONTROL_UNITS.
+std::string units_log_line(const ControlSettings& control);
 
 // Local date and time, "YYYY-MM-DD HH:MM:SS".
 std::string local_timestamp();

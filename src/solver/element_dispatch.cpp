@@ -95,7 +95,7 @@ void initialise_hex_block(const Model& m, const ElementBlock& blk, BlockState& b
         if (elform == 1 && hg.stiffness()) bs.hourglass.assign(12 * ne, 0);
         return;
     }
-    if (elform == 1) bs.grad0 = element::hex8_reference_cache(m, blk);  // reference B0, gamma0
+    if (elform == 1) bs.grad0 = element::hex8_reference_cache(m, blk);  // reference dV0/dc0, c0_4..7
     // History per element (ELFORM 1) or per Gauss point (ELFORM 2).
     bs.history.assign(ne * (elform == 2 ? 8u : 1u) * us(law_history_size(law)), 0);
 }

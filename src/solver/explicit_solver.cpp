@@ -477,6 +477,9 @@ RunResult run(const Model& m, State& s, Workspace& ws, std::span<Observer* const
     else initialise(m, s, ws);
     for (Observer* o : observers) o->on_start(m, s);
     RunResult result;
+    if (!options.resume && !m.contact.empty())
+        result.warnings = contact::penalty_stability_warnings(m.contact, s.mass, m.rigid.body_of_node, m.node_ids,
+                                                              s.dt, m.control.tssfac);
     const real_t end = ws.end_time;
     const std::int64_t end_cycle = m.control.end_cycle;
     // The run ends when t reaches ENDTIM (to round-off: the last step is snapped to it).

@@ -15,6 +15,7 @@
 
 #include <span>
 #include <string>
+#include <vector>
 
 #include "core/model.hpp"
 #include "core/state.hpp"
@@ -31,6 +32,7 @@ struct RunOptions {
 struct RunResult {
     RunStatus status = RunStatus::normal;
     std::string message;      // for an unstable run: what, which element and part, when
+    std::vector<std::string> warnings;  // set-up warnings (penalty contact stiffer than the step allows)
     std::int64_t cycles = 0;
     real_t end_time = 0;
     double wall_seconds = 0;

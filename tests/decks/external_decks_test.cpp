@@ -1,6 +1,7 @@
 // Real decks written by others (../shared/decks, see its MANIFEST.md): myodyn must read every
 // entry deck without an input error and name what it does not support. Skipped where the shared
 // folder is absent (a plain clone of the project).
+#include <algorithm>
 #include <filesystem>
 #include <regex>
 
@@ -114,6 +115,67 @@ TEST(ExternalDecks, VivaPlusMainFileNamesItsMissingIncludes) {
     const io::CompileResult c = io::compile_deck(d);
     EXPECT_GT(c.model.parts.size(), 300u);
     EXPECT_FALSE(c.unsupported.empty());
+}
+
+// Shells (read, not yet simulated) reach the Model with their parts and sections; the run is
+// refused by name.
+TEST(ExternalDecks, ShellDecksReadTheirShellsIntoTheModel) {
+    SKIP_WITHOUT_SHARED_DECKS();
+    struct Expected {
+        const char* deck;
+        index_t nodes, solids, shells;
+        std::size_t parts, shell_sections;
+        const char* shell_keyword;
+    };
+    for (const Expected& x : {Expected{"pydyna_ball_plate/ball_plate.k", 1940, 1512, 256, 2, 1, "*ELEMENT_SHELL"},
+                              Expected{"dynakw_airfilled_sphere/airfilled.sphere.k", 786, 0, 745, 2, 2, "*ELEMENT_SHELL"},
+                              Expected{"lsopt_car6_simplified_car/main_v223.k", 2378, 0, 2424, 7, 7,
+                                       "*ELEMENT_SHELL_THICKNESS"},
+                              Expected{"lsopt_car6_simplified_car/car6_crash_original.k", 1573, 0, 1534, 8, 8,
+                                       "*ELEMENT_SHELL_THICKNESS"}}) {
+        SCOPED_TRACE(x.deck);
+        const io::CompileResult r = io::load_deck((decks_dir() / x.deck).string());
+        const Model& m = r.model;
+        EXPECT_EQ(m.n_nodes(), x.nodes);
+        EXPECT_EQ(m.n_elements(), x.solids);
+        EXPECT_EQ(m.shells.size(), x.shells);
+        EXPECT_EQ(m.parts.size(), x.parts);
+        const auto shell_sections = std::count_if(m.sections.begin(), m.sections.end(),
+                                                  [](const Section& s) { return s.kind == SectionKind::shell; });
+        EXPECT_EQ(static_cast<std::size_t>(shell_sections), x.shell_sections);
+        // Every shell is on a part with a *SECTION_SHELL.
+        for (index_t p : m.shells.part) {
+            const index_t sec = m.parts[static_cast<std::size_t>(p)].section;
+            ASSERT_NE(sec, k_no_index);
+            EXPECT_EQ(m.sections[static_cast<std::size_t>(sec)].kind, SectionKind::shell);
+        }
+        bool listed = false;
+        for (const auto& k : r.keywords)
+            listed |= k.keyword == x.shell_keyword && k.support == io::KeywordSupport::read_not_simulated;
+        EXPECT_TRUE(listed);
+    }
+    // The car's shells carry their *ELEMENT_SHELL_THICKNESS values.
+    const io::CompileResult car = io::load_deck((decks_dir() / "lsopt_car6_simplified_car/main_v223.k").string());
+    EXPECT_EQ(car.model.shells.thickness.size(), 4u * 2424u);
+}
+
+TEST(ExternalDecks, VivaPlusFragmentsReadAveragedAndContactPartsShellAndDiscreteSections) {
+    SKIP_WITHOUT_SHARED_DECKS();
+    const fs::path deck = decks_dir() / "vivaplus_fragments/vivaplus-50F-pedestrian_TB024.key";
+    const io::CompileResult r = io::compile_deck(io::read_deck(deck.string(), io::ReadOptions{true}));
+    const Model& m = r.model;
+    EXPECT_EQ(m.parts.size(), 380u);
+    EXPECT_EQ(std::count_if(m.parts.begin(), m.parts.end(), [](const Part& p) { return p.averaged; }), 56);
+    EXPECT_EQ(std::count_if(m.parts.begin(), m.parts.end(), [](const Part& p) { return p.has_contact_card; }), 4);
+    EXPECT_EQ(std::count_if(m.sections.begin(), m.sections.end(),
+                            [](const Section& s) { return s.kind == SectionKind::shell; }),
+              34);
+    EXPECT_EQ(std::count_if(m.sections.begin(), m.sections.end(),
+                            [](const Section& s) { return s.kind == SectionKind::discrete; }),
+              16);
+    // The contact shell set names shells of a missing include: kept, with a warning.
+    ASSERT_EQ(m.shell_sets.size(), 1u);
+    EXPECT_EQ(m.shell_sets[0].id, 903003);
 }
 
 }  // namespace

@@ -43,6 +43,7 @@ std::vector<Case> cases() {
     };
     auto with = [&](const std::string& extra) { return "*KEYWORD\n" + mesh() + part() + extra + k_end; };
     const std::string node1 = "       1               0               0               0\n";
+    const std::string shell_part = "*PART\nskin\n2,2,1\n*SECTION_SHELL\n2\n1.0\n";  // shells of part 2
     return {
         {"bad_number", replace("       1.0\n*END", "      1.0x\n*END"), "1.0x", "*CONTROL_TERMINATION", "ENDTIM",
          "'1.0x' is not a number"},
@@ -81,7 +82,7 @@ std::vector<Case> cases() {
              test::elastic_truss_part(1, 1000.0, 1e6, 0.3, 1.0) + k_end,
          "       1       1       1       2", "*ELEMENT_BEAM", "N2", "truss 1 has zero length"},
         {"beam_element_in_solid_part", with("*ELEMENT_BEAM\n       9       1       1       2\n"), "       9       1       1       2",
-         "*ELEMENT_BEAM", "PID", "element 9 is a truss but part 1 has a solid section"},
+         "*ELEMENT_BEAM", "PID", "element 9 is a truss but part 1 has a *SECTION_SOLID"},
         {"unknown_curve_in_load_body", with("*LOAD_BODY_Z\n        77       1.0\n"), "        77       1.0", "*LOAD_BODY_Z",
          "LCID", "curve 77 does not exist"},
         {"unknown_node_set_in_spc", with("*BOUNDARY_SPC_SET\n        55         0         1\n"), "        55         0         1",
@@ -105,6 +106,40 @@ std::vector<Case> cases() {
          "       101", "*DEFINE_FUNCTION", "FUNCTION", "recursion is not supported: f -> g -> f"},
         {"curve_function_unknown_curve", with("*DEFINE_CURVE_FUNCTION\n        20\nMIN(LC21, 1.0)\n"), "        20",
          "*DEFINE_CURVE_FUNCTION", "FUNCTION", "refers to curve 21 (LC21), which does not exist"},
+        // Keywords read, not yet simulated: their fields are checked like any other.
+        {"shell_in_a_solid_part", with("*ELEMENT_SHELL\n    4711       1       1       2       3       4\n"), "    4711",
+         "*ELEMENT_SHELL", "PID", "element 4711 is a shell element but part 1 has no *SECTION_SHELL"},
+        {"shell_missing_node", with(shell_part + "*ELEMENT_SHELL\n    4711       2       1       2     999       4\n"),
+         "    4711", "*ELEMENT_SHELL", "N3", "node 999 does not exist"},
+        {"shell_negative_thickness",
+         with(shell_part + "*ELEMENT_SHELL_THICKNESS\n    4711       2       1       2       3       4\n-1.0,1,1,1\n"),
+         "-1.0,1,1,1", "*ELEMENT_SHELL_THICKNESS", "THIC1", "must not be negative"},
+        {"shell_thickness_card_missing", with(shell_part + "*ELEMENT_SHELL_THICKNESS\n    4711       2       1       2       3       4\n"),
+         "    4711", "*ELEMENT_SHELL_THICKNESS", "EID", "without its THIC1..THIC4 BETA card"},
+        {"section_shell_bad_number", with("*SECTION_SHELL\n4711,2,1.0x\n1.0\n"), "4711,2,1.0x", "*SECTION_SHELL", "SHRF",
+         "'1.0x' is not a number"},
+        {"section_shell_without_thickness_card", with("*SECTION_SHELL\n    4711\n"), "*SECTION_SHELL", "*SECTION_SHELL",
+         "T1", "missing card: T1 T2 T3 T4"},
+        {"section_discrete_dro_out_of_range", with("*SECTION_DISCRETE\n4711,5\n"), "4711,5", "*SECTION_DISCRETE", "DRO",
+         "must be in 0..1, got 5"},
+        {"discrete_print_flag_out_of_range", with("*ELEMENT_DISCRETE\n    4711       1       1       2       0             1.0       7\n"),
+         "    4711", "*ELEMENT_DISCRETE", "PF", "must be in 0..1, got 7"},
+        {"set_solid_unknown_element", with("*SET_SOLID\n      4711\n        99\n"), "      4711", "*SET_SOLID", "EID",
+         "set 4711: solid element 99 does not exist"},
+        {"set_shell_range_reversed", with("*SET_SHELL_LIST_GENERATE\n      4711\n        30        20\n"),
+         "        30        20", "*SET_SHELL_LIST_GENERATE", "E1", "range end 20 is below its start 30"},
+        {"part_contact_without_contact_card", with("*PART_CONTACT\nskin\n4711,1,1\n"), "*PART_CONTACT", "*PART_CONTACT",
+         "PID", "missing card"},
+        {"part_contact_bad_friction", with("*PART_CONTACT\nskin\n4711,1,1\n0.3x\n"), "0.3x", "*PART_CONTACT", "FS",
+         "'0.3x' is not a number"},
+        {"control_solid_esort_out_of_range", with("*CONTROL_SOLID\n         9\n"), "         9", "*CONTROL_SOLID", "ESORT",
+         "must be in 0..4, got 9"},
+        {"control_energy_flag_out_of_range", with("*CONTROL_ENERGY\n         2         3\n"), "         2         3",
+         "*CONTROL_ENERGY", "RWEN", "must be in 0..2, got 3"},
+        {"control_damping_negative_cycles", with("*CONTROL_DAMPING\n        -5\n"), "        -5", "*CONTROL_DAMPING",
+         "NRCYCK", "must not be negative"},
+        {"damping_global_unknown_curve", with("*DAMPING_GLOBAL\n      4711       0.1\n"), "      4711",
+         "*DAMPING_GLOBAL", "LCID", "curve 4711 does not exist"},
     };
 }
 

@@ -1,7 +1,10 @@
 // LS-DYNA ASCII histories read back by a small reader written from the format description in
 // ../shared/reference/lsdyna-keywords.md section 9 (marker lines, dotted glstat labels with the
 // value in columns 33-46, "key=value" matsum fields, fixed-width node ids) and compared with the
-// CSV twins of the same run: same output times, values equal to the printed precision.
+// CSV twins of the same run: same output times, values equal to the printed precision. The
+// contact regression deck (a rigid wall and a penalty contact) checks rcforc, rwforc and glstat's
+// stonewall line the same way.
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -93,11 +96,14 @@ TEST_F(OutputAscii, GlstatEqualsGlstatCsv) {
         {"time", "time"}, {"time step", "dt"}, {"kinetic energy", "kinetic"}, {"internal energy", "internal"},
         {"hourglass energy", "hourglass"}, {"system damping energy", "damping"}, {"sliding interface energy", "contact"},
         {"external work", "external_work"}, {"total energy", "total"}, {"total energy / initial energy", "energy_ratio"}};
+    // No rigid wall in this deck: no stonewall line, the sliding interface energy is all of
+    // glstat.csv's contact column (OutputAsciiWalls checks the split).
     for (std::size_t i = 0; i < blocks.size(); ++i) {
         for (const auto& [label, column] : twin) {
             ASSERT_EQ(blocks[i].count(label), 1u) << label;
             expect_printed(blocks[i][label], csv.rows[i][csv.column(column)], 6, label);
         }
+        EXPECT_EQ(blocks[i].count("stonewall energy"), 0u);
         EXPECT_EQ(blocks[i]["number of nodes"], 25);
         EXPECT_EQ(blocks[i]["number of elements"], 28);
     }
@@ -196,9 +202,146 @@ TEST_F(OutputAscii, MatsumPartsAddUpToGlstat) {
     ASSERT_EQ(per_time.size(), csv.rows.size());
     for (std::size_t i = 0; i < per_time.size(); ++i) {
         expect_printed(per_time[i].first, csv.rows[i][csv.column("kinetic")], 4, "kinetic");
+        // The parts' inten is their share of the stress work the solver integrates (matsum sums the
+        // per-task work by part), so the parts add up to glstat's internal energy to the printed
+        // precision: 4 digits per part, two parts, plus round-off of the two sums (1e-15).
         const double internal = csv.rows[i][csv.column("internal")];
-        EXPECT_NEAR(per_time[i].second, internal, 0.03 * internal + 1e-12) << "internal at row " << i;
+        EXPECT_NEAR(per_time[i].second, internal, 2 * 0.51e-3 * std::fabs(internal) + 1e-98) << "internal at row " << i;
     }
+}
+
+TEST_F(OutputAscii, GlstatNamesTheElementControllingTheStep) {
+    // " dt of cycle%8d is controlled by <type>%10d of part%10d" (the type left-aligned in 10).
+    int lines = 0;
+    for (const std::string& l : read_lines(dir_ + "/glstat")) {
+        if (l.find(" dt of cycle") != 0) continue;
+        ++lines;
+        ASSERT_NE(l.find(" is controlled by "), std::string::npos) << l;
+        const std::string rest = l.substr(l.find(" is controlled by ") + 18);
+        ASSERT_EQ(rest.size(), 10u + 10 + 8 + 10) << l;
+        const std::string type = rest.substr(0, rest.find(' '));
+        const long element = std::stol(rest.substr(10, 10));
+        const long part = std::stol(rest.substr(28));
+        EXPECT_EQ(rest.substr(20, 8), " of part");
+        // Either a tet of the beam (part 1, ids 1..24) or a truss (LS-DYNA: beam) of the chain.
+        if (type == "solid") {
+            EXPECT_EQ(part, 1);
+            EXPECT_TRUE(element >= 1 && element <= 24) << l;
+        } else {
+            EXPECT_EQ(type, "beam") << l;
+            EXPECT_EQ(part, 2);
+            EXPECT_TRUE(element >= 1001 && element <= 1004) << l;
+        }
+    }
+    EXPECT_EQ(lines, 11);
+}
+
+// The regression deck with penalty contact and a rigid wall: rcforc, rwforc and glstat's
+// stonewall line against rcforc.csv, rwforc.csv and glstat.csv of the same run.
+class OutputAsciiWalls : public ::testing::Test {
+protected:
+    static void SetUpTestSuite() {
+        dir_ = test::temp_dir("output_ascii_walls_" + std::to_string(::getpid()));
+        const std::string deck = std::string(MYODYN_SOURCE_DIR) + "/tests/regression/cube_slide_contact/deck.k";
+        const auto r = test::run_cli({"run", deck, "-o", dir_, "--threads", "1", "-q"});
+        ASSERT_EQ(r.exit_code, 0) << r.output;
+    }
+    static std::string dir_;
+};
+std::string OutputAsciiWalls::dir_;
+
+// CSV rows split at commas, words kept (rcforc.csv's side column).
+std::vector<std::vector<std::string>> csv_fields(const std::string& path) {
+    std::vector<std::vector<std::string>> out;
+    const auto lines = read_lines(path);
+    for (std::size_t i = 1; i < lines.size(); ++i) {
+        std::vector<std::string> f;
+        std::stringstream ss(lines[i]);
+        for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+        out.push_back(f);
+    }
+    return out;
+}
+
+TEST_F(OutputAsciiWalls, RcforcEqualsRcforcCsv) {
+    // "  slave %11d time%12.5E  x %12.5E  y %12.5E  z %12.5E mass %12.5E", then the master line:
+    // side in columns 3-8, interface id in 9-19, " time" in 20-24, then key/value pairs.
+    const auto csv = csv_fields(dir_ + "/rcforc.csv");
+    std::size_t k = 0;
+    for (const std::string& l : read_lines(dir_ + "/rcforc")) {
+        if (l.rfind("  slave ", 0) != 0 && l.rfind("  master", 0) != 0) continue;
+        ASSERT_LT(k, csv.size());
+        const auto& row = csv[k++];
+        std::string side = l.substr(2, 6);
+        while (side.back() == ' ') side.pop_back();
+        EXPECT_EQ(side, row[2]);
+        EXPECT_EQ(std::stol(l.substr(8, 11)), std::stol(row[1]));
+        EXPECT_EQ(l.substr(19, 5), " time");
+        expect_printed(std::stod(l.substr(24, 12)), std::stod(row[0]), 6, "time");
+        const char* keys[3] = {"  x ", "  y ", "  z "};
+        for (int j = 0; j < 3; ++j) {
+            const std::size_t at = l.find(keys[j]);
+            ASSERT_NE(at, std::string::npos) << l;
+            expect_printed(std::stod(l.substr(at + 4, 12)), std::stod(row[3 + static_cast<std::size_t>(j)]), 6, keys[j]);
+        }
+        EXPECT_NE(l.find(" mass "), std::string::npos);
+        EXPECT_EQ(l.size(), 2u + 6 + 11 + 5 + 12 + 3 * (4 + 12) + 6 + 12) << l;
+    }
+    EXPECT_EQ(k, csv.size());
+    EXPECT_GT(k, 10u);
+}
+
+TEST_F(OutputAsciiWalls, RwforcEqualsRwforcCsv) {
+    // After the "time wall# normal-force x-force y-force z-force" header, one line per wall and
+    // time: %12.5E%8d%15.6E%15.6E%15.6E%15.6E.
+    const auto csv = test::read_csv(dir_ + "/rwforc.csv");
+    std::size_t k = 0;
+    bool header = false, pushed = false;
+    for (const std::string& l : read_lines(dir_ + "/rwforc")) {
+        if (l.find("wall#") != std::string::npos && l.find("normal-force") != std::string::npos) {
+            header = true;
+            continue;
+        }
+        if (!header || l.size() != 12 + 8 + 4 * 15) continue;
+        ASSERT_LT(k, csv.rows.size());
+        const auto& row = csv.rows[k++];
+        expect_printed(std::stod(l.substr(0, 12)), row[0], 6, "time");
+        EXPECT_EQ(std::stol(l.substr(12, 8)), static_cast<long>(row[1]));
+        for (std::size_t j = 0; j < 3; ++j) expect_printed(std::stod(l.substr(35 + 15 * j, 15)), row[2 + j], 7, "force");
+        // The wall's normal is -x (tail x = 16, head x = 15): the normal force is -fx.
+        expect_printed(std::stod(l.substr(20, 15)), -row[2], 7, "normal force");
+        pushed = pushed || row[2] < 0;
+    }
+    EXPECT_EQ(k, csv.rows.size());
+    EXPECT_TRUE(pushed) << "the cube never reached the wall";
+}
+
+TEST_F(OutputAsciiWalls, GlstatStonewallAndSlidingEnergyAddUpToTheCsvContactEnergy) {
+    std::vector<std::map<std::string, double>> blocks;
+    int wall_suffix = 0;
+    for (const std::string& l : read_lines(dir_ + "/glstat")) {
+        if (l.find(" dt of cycle") == 0) blocks.emplace_back();
+        else if (!blocks.empty() && l.size() >= 46 && l[31] == '.') {
+            std::string label = l.substr(1, 31);
+            while (!label.empty() && (label.back() == '.' || label.back() == ' ')) label.pop_back();
+            blocks.back()[label] = std::stod(l.substr(32, 14));
+            if (label == "stonewall energy") wall_suffix += l.substr(46) == " wall# 1";
+        }
+    }
+    const auto csv = test::read_csv(dir_ + "/glstat.csv");
+    ASSERT_EQ(blocks.size(), csv.rows.size());
+    EXPECT_EQ(wall_suffix, static_cast<int>(blocks.size()));
+    double wall_max = 0;
+    for (std::size_t i = 0; i < blocks.size(); ++i) {
+        ASSERT_EQ(blocks[i].count("stonewall energy"), 1u);
+        const double contact = csv.rows[i][csv.column("contact")];
+        const double sum = blocks[i]["stonewall energy"] + blocks[i]["sliding interface energy"];
+        // Two values of 6 digits each.
+        EXPECT_NEAR(sum, contact, 0.51e-5 * (std::fabs(blocks[i]["stonewall energy"]) +
+                                             std::fabs(blocks[i]["sliding interface energy"])) + 1e-98);
+        wall_max = std::max(wall_max, blocks[i]["stonewall energy"]);
+    }
+    EXPECT_GT(wall_max, 0) << "the wall took no energy";
 }
 
 }  // namespace

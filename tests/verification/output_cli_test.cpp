@@ -1,5 +1,6 @@
 // The command line's output features: the progress report off a terminal (plain lines, no
-// control characters), --quiet, run.log, and `myodyn plot` drawing PNGs with gnuplot.
+// control characters), --quiet, run.log, and `myodyn plot` drawing PNGs with gnuplot (energies,
+// nodes, elements, contact and wall forces; unit labels from --units or *CONTROL_UNITS).
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -101,6 +102,44 @@ TEST(OutputCli, PlotDrawsEnergiesNodesAndElements) {
     EXPECT_NE(r.output.find("unknown unit system 'furlongs'"), std::string::npos) << r.output;
     r = test::run_cli({"plot", out + "/nowhere"});
     EXPECT_EQ(r.exit_code, 2);
+}
+
+TEST(OutputCli, ControlUnitsLabelThePlotsWithoutTheUnitsOption) {
+    // *CONTROL_UNITS is recorded in run.log; `myodyn plot` finds it there.
+    const std::string dir = test::temp_dir("output_cli_units");
+    test::OutputDeck d;
+    d.extra = "*CONTROL_UNITS\nmm,ms,kg,k\n";
+    test::write_file(dir + "/deck.k", test::output_deck(d));
+    auto r = test::run_cli({"run", dir + "/deck.k", "-o", dir + "/out", "--threads", "1", "-q"});
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(test::read_file(dir + "/out/run.log").find("\nunits: mm ms kg k\n"), std::string::npos);
+    r = test::run_cli({"plot", dir + "/out", "--what", "energy"});
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const std::string energy = test::read_file(dir + "/out/plots/energy.gp");
+    EXPECT_NE(energy.find("set xlabel 'time [ms]'"), std::string::npos) << energy;
+    EXPECT_NE(energy.find("set ylabel 'energy [J]'"), std::string::npos) << energy;
+    // --units still wins over the deck's.
+    r = test::run_cli({"plot", dir + "/out", "--what", "energy", "--units", "mm-s-t"});
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(test::read_file(dir + "/out/plots/energy.gp").find("energy [mJ]"), std::string::npos);
+}
+
+TEST(OutputCli, PlotDrawsContactAndWallForces) {
+    const std::string dir = test::temp_dir("output_cli_contact_plot");
+    const std::string deck = std::string(MYODYN_SOURCE_DIR) + "/tests/regression/cube_slide_contact/deck.k";
+    auto r = test::run_cli({"run", deck, "-o", dir, "--threads", "1", "-q"});
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    r = test::run_cli({"plot", dir, "--what", "contact", "--units", "mm-ms-kg"});
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    for (const char* f : {"contact_force", "wall_force"}) {
+        unsigned width = 0;
+        EXPECT_TRUE(is_png(dir + "/plots/" + f + ".png", &width)) << f;
+        EXPECT_GT(fs::file_size(dir + "/plots/" + f + ".png"), 5000u) << f;
+        EXPECT_NE(test::read_file(dir + "/plots/" + f + ".gp").find("force [kN]"), std::string::npos) << f;
+    }
+    // Interface 1, both sides; wall 7.
+    for (const char* f : {"contact_1_slave.dat", "contact_1_master.dat", "wall_7.dat"})
+        EXPECT_TRUE(fs::exists(dir + "/plots/data/" + f)) << f;
 }
 
 }  // namespace

@@ -82,6 +82,38 @@ TEST(PenaltyContact, NodeOnSolidFaceGetsKTimesPenetration) {
     EXPECT_EQ(rig.st.n_active, 0);
 }
 
+// The set-up warning: k = SLSFAC K A^2 / V = 20 on a slave node of mass m at step dt gives
+// k dt^2 / m; above 4 (1 - TSSFAC^2) the contact is named with its worst node; below, nothing.
+// Nodes of rigid bodies move with their body and are not checked.
+TEST(PenaltyContact, StiffnessAboveTheNodalStabilityBoundIsWarned) {
+    std::vector<real_t> x;
+    const auto hex = add_hex(x, 0, 0, 0, 2, 2, 1);  // top face A = 4, V = 4: k0 = K A^2 / V = 4 K
+    x.insert(x.end(), {1.0, 1.0, 1.0});
+    ContactInterface c;
+    c.id = 17;
+    c.type = ContactType::nodes_to_surface;
+    c.a = surface_from_nodes(std::vector<index_t>{8});
+    c.b = surface_from_faces(hex_faces(hex, x, 50.0));
+    c.p.sfm = 10;  // k = 0.1 * 10 * 200 = 200
+    std::vector<ContactInterface> list{c};
+    const ContactSystem sys = build_contact_system(std::move(list), 9);
+    std::vector<real_t> mass(9, 1.0);
+    mass[8] = 1e-6;
+    const std::vector<id_t> ids{1, 2, 3, 4, 5, 6, 7, 8, 901};
+    // 200 * dt^2 / 1e-6 = 2 at dt = 1e-4: above 4 (1 - 0.81) = 0.76.
+    const auto w = penalty_stability_warnings(sys, mass, {}, ids, 1e-4, 0.9);
+    ASSERT_EQ(w.size(), 1u);
+    EXPECT_NE(w[0].find("contact 17"), std::string::npos) << w[0];
+    EXPECT_NE(w[0].find("node 901"), std::string::npos) << w[0];
+    EXPECT_NE(w[0].find("k dt^2 / m = 2"), std::string::npos) << w[0];
+    // Half the step: 0.5, below the bound.
+    EXPECT_TRUE(penalty_stability_warnings(sys, mass, {}, ids, 5e-5, 0.9).empty());
+    // The same node as a member of a rigid body: not checked.
+    std::vector<index_t> body(9, k_no_index);
+    body[8] = 0;
+    EXPECT_TRUE(penalty_stability_warnings(sys, mass, body, ids, 1e-4, 0.9).empty());
+}
+
 TEST(PenaltyContact, SoftConstraintStiffnessFromMassAndStep) {
     std::vector<real_t> x;
     const auto hex = add_hex(x, 0, 0, 0, 2, 2, 1);

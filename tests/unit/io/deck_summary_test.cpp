@@ -56,7 +56,7 @@ TEST_F(DeckSummary, JsonHasCountsPartsParametersTreeAndUnsupported) {
     ASSERT_EQ(j["missing_includes"].size(), 1u);
     EXPECT_EQ(j["missing_includes"][0]["name"], "missing.k");
     ASSERT_EQ(j["unsupported"].size(), 1u);
-    EXPECT_EQ(j["unsupported"][0]["what"], "*DAMPING_GLOBAL");
+    EXPECT_EQ(j["unsupported"][0]["what"], "*DAMPING_GLOBAL (read, not yet simulated)");
     EXPECT_EQ(j["unsupported"][0]["count"], 1);
     EXPECT_EQ(j["unsupported"][0]["first"]["line"], 24);
 }

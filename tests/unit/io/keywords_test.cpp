@@ -35,8 +35,8 @@ TEST(Keywords, CurveTitleCardIsSkipped) {
 }
 
 TEST(Keywords, UnknownKeywordsAreCountedWithTheirFirstLocation) {
-    const CompileResult r = compile("*KEYWORD\n*DAMPING_GLOBAL\n\n*MAT_S15\n1,2,3,4,5,6,7,8,9\n*DAMPING_GLOBAL\n1\n");
-    const Unsupported* d = find(r, "*DAMPING_GLOBAL");
+    const CompileResult r = compile("*KEYWORD\n*CONTROL_ACCURACY\n\n*MAT_S15\n1,2,3,4,5,6,7,8,9\n*CONTROL_ACCURACY\n1\n");
+    const Unsupported* d = find(r, "*CONTROL_ACCURACY");
     ASSERT_NE(d, nullptr);
     EXPECT_EQ(d->count, 2);
     EXPECT_EQ(d->first.line, 2);

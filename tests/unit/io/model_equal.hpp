@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <tuple>
 #include <variant>
 
 #include "core/model.hpp"
@@ -85,6 +86,12 @@ inline void expect_same_model(const Model& a, const Model& b) {
         EXPECT_EQ(a.parts[i].title, b.parts[i].title);
         EXPECT_EQ(a.parts[i].section, b.parts[i].section);
         EXPECT_EQ(a.parts[i].material, b.parts[i].material);
+        EXPECT_EQ(a.parts[i].averaged, b.parts[i].averaged);
+        EXPECT_EQ(a.parts[i].has_contact_card, b.parts[i].has_contact_card);
+        const PartContactCard &x = a.parts[i].contact, &y = b.parts[i].contact;
+        for (auto [u, v] : {std::pair{x.fs, y.fs}, {x.fd, y.fd}, {x.dc, y.dc}, {x.vc, y.vc}, {x.optt, y.optt},
+                            {x.sft, y.sft}, {x.ssf, y.ssf}})
+            EXPECT_EQ(u, v) << "part " << a.parts[i].id;
     }
     ASSERT_EQ(a.sections.size(), b.sections.size());
     for (std::size_t i = 0; i < a.sections.size(); ++i) {
@@ -92,6 +99,27 @@ inline void expect_same_model(const Model& a, const Model& b) {
         EXPECT_EQ(a.sections[i].kind, b.sections[i].kind);
         EXPECT_EQ(a.sections[i].elform, b.sections[i].elform);
         EXPECT_EQ(a.sections[i].area, b.sections[i].area);
+        const ShellSection &x = a.sections[i].shell, &y = b.sections[i].shell;
+        EXPECT_EQ(x.shrf, y.shrf);
+        EXPECT_EQ(x.nip, y.nip);
+        EXPECT_EQ(x.propt, y.propt);
+        EXPECT_EQ(x.qr_irid, y.qr_irid);
+        EXPECT_EQ(x.icomp, y.icomp);
+        EXPECT_EQ(x.setyp, y.setyp);
+        EXPECT_EQ(x.thickness, y.thickness);
+        EXPECT_EQ(x.nloc, y.nloc);
+        EXPECT_EQ(x.marea, y.marea);
+        EXPECT_EQ(x.idof, y.idof);
+        EXPECT_EQ(x.edgset, y.edgset);
+        EXPECT_EQ(x.angles, y.angles);
+        const DiscreteSection &u = a.sections[i].discrete, &v = b.sections[i].discrete;
+        EXPECT_EQ(u.dro, v.dro);
+        EXPECT_EQ(u.kd, v.kd);
+        EXPECT_EQ(u.v0, v.v0);
+        EXPECT_EQ(u.cl, v.cl);
+        EXPECT_EQ(u.fd, v.fd);
+        EXPECT_EQ(u.cdl, v.cdl);
+        EXPECT_EQ(u.tdl, v.tdl);
     }
     ASSERT_EQ(a.materials.size(), b.materials.size());
     for (std::size_t i = 0; i < a.materials.size(); ++i) {
@@ -166,6 +194,47 @@ inline void expect_same_model(const Model& a, const Model& b) {
         EXPECT_EQ(a.curve_functions[i].sfo, b.curve_functions[i].sfo);
         EXPECT_EQ(a.curve_functions[i].offa, b.curve_functions[i].offa);
         EXPECT_EQ(a.curve_functions[i].offo, b.curve_functions[i].offo);
+    }
+    // Read, not yet simulated.
+    EXPECT_EQ(a.shells.ids, b.shells.ids);
+    EXPECT_EQ(a.shells.part, b.shells.part);
+    EXPECT_EQ(a.shells.nodes, b.shells.nodes);
+    EXPECT_EQ(a.shells.thickness, b.shells.thickness);
+    EXPECT_EQ(a.shells.beta, b.shells.beta);
+    EXPECT_EQ(a.discretes.ids, b.discretes.ids);
+    EXPECT_EQ(a.discretes.part, b.discretes.part);
+    EXPECT_EQ(a.discretes.nodes, b.discretes.nodes);
+    EXPECT_EQ(a.discretes.vid, b.discretes.vid);
+    EXPECT_EQ(a.discretes.scale, b.discretes.scale);
+    EXPECT_EQ(a.discretes.pf, b.discretes.pf);
+    EXPECT_EQ(a.discretes.offset, b.discretes.offset);
+    for (auto [x, y] : {std::pair{&a.shell_sets, &b.shell_sets}, {&a.solid_sets, &b.solid_sets}}) {
+        ASSERT_EQ(x->size(), y->size());
+        for (std::size_t i = 0; i < x->size(); ++i) {
+            EXPECT_EQ((*x)[i].id, (*y)[i].id);
+            EXPECT_EQ((*x)[i].elements, (*y)[i].elements);
+        }
+    }
+    {
+        const ControlSolid &x = a.control_solid, &y = b.control_solid;
+        EXPECT_EQ(x.given, y.given);
+        EXPECT_EQ(std::tuple(x.esort, x.fmatrx, x.niptets, x.swlocl, x.psfail, x.icoh, x.tet13k),
+                  std::tuple(y.esort, y.fmatrx, y.niptets, y.swlocl, y.psfail, y.icoh, y.tet13k));
+        EXPECT_EQ(x.t10jtol, y.t10jtol);
+        EXPECT_EQ(x.pm, y.pm);
+        const ControlEnergy &e = a.control_energy, &f = b.control_energy;
+        EXPECT_EQ(std::tuple(e.given, e.hgen, e.rwen, e.slnten, e.rylen, e.irgen, e.maten, e.drlen, e.disen),
+                  std::tuple(f.given, f.hgen, f.rwen, f.slnten, f.rylen, f.irgen, f.maten, f.drlen, f.disen));
+        const ControlDamping &g = a.control_damping, &h = b.control_damping;
+        EXPECT_EQ(std::tuple(g.given, g.nrcyck, g.irelal, g.idrflg), std::tuple(h.given, h.nrcyck, h.irelal, h.idrflg));
+        EXPECT_EQ(std::tuple(g.drtol, g.drfctr, g.drterm, g.tssfdr, g.edttl),
+                  std::tuple(h.drtol, h.drfctr, h.drterm, h.tssfdr, h.edttl));
+    }
+    ASSERT_EQ(a.global_damping.size(), b.global_damping.size());
+    for (std::size_t i = 0; i < a.global_damping.size(); ++i) {
+        EXPECT_EQ(a.global_damping[i].curve, b.global_damping[i].curve);
+        EXPECT_EQ(a.global_damping[i].valdmp, b.global_damping[i].valdmp);
+        EXPECT_EQ(a.global_damping[i].scale, b.global_damping[i].scale);
     }
     ASSERT_EQ(a.tabulated_functions.size(), b.tabulated_functions.size());
     for (std::size_t i = 0; i < a.tabulated_functions.size(); ++i) {

@@ -148,6 +148,78 @@ TEST(WriteDeck, ReadWriteReadGivesTheSameModelBitForBit) {
     EXPECT_EQ(deck_text(second.model), test::read_file(dir + "/out.k"));
 }
 
+// Keywords read, not yet simulated: shells (one with _THICKNESS), discrete elements, their
+// sections, element sets, *PART_CONTACT / _AVERAGED, controls and damping, with reals that need
+// every digit.
+const char* const k_read_only_deck = R"(*KEYWORD
+*PARAMETER_EXPRESSION
+R third   1.0/3.0
+*NODE
+1,0,0,0
+2,1,0,0
+3,0,1,0
+4,1,1,0
+5,0,0,1
+*PART_CONTACT
+skin
+2,2,1
+&third,0.2,0,1e-300,0.5,1,1
+*PART_AVERAGED
+spring
+3,3,1
+*SECTION_SHELL
+2,16,&third,3,1,0,1,1
+1.5,1.5,&third,1.5,1,0.01,0,0
+30,-45,&third
+*SECTION_DISCRETE
+3,0,1.5,2,0.01,&third
+0.1,0.3
+*MAT_ELASTIC
+1,7.85e-9,210000.0,0.3
+*ELEMENT_SHELL_THICKNESS
+11,2,1,2,4,3
+&third,1.1,1.2,1.3,-0.0
+12,2,1,3,4
+0,0,0,0,0
+*ELEMENT_DISCRETE
+21,3,1,5,4,&third,1,0.05
+22,3,2,0
+*SET_SHELL_LIST_GENERATE
+7
+11,12
+*CONTROL_SOLID
+1,0,5,2,0,&third,0,1
+1,2,3,4,5,6,7,8,9,10
+*CONTROL_ENERGY
+2,2,1,2
+*CONTROL_DAMPING
+100,&third,0.9,2.5,0.5,1,0.01,3
+*DEFINE_CURVE
+9
+0,0.5
+1,0.5
+*DAMPING_GLOBAL
+9,&third,1,1,1,0,0,0.5
+*DAMPING_GLOBAL
+0,0.1
+*END
+)";
+
+TEST(WriteDeck, KeywordsReadButNotYetSimulatedRoundTrip) {
+    const std::string dir = test::temp_dir("write_deck_round_trip_read_only");
+    test::write_file(dir + "/in.k", k_read_only_deck);
+    const CompileResult first = load_deck(dir + "/in.k");
+    for (const auto& u : first.unsupported)
+        EXPECT_NE(u.what.find("(read, not yet simulated)"), std::string::npos) << u.what;
+    ASSERT_EQ(first.model.shells.size(), 2);
+    ASSERT_EQ(first.model.discretes.size(), 2);
+    const WriteReport report = write_deck(first.model, dir + "/out.k");
+    EXPECT_TRUE(report.omitted.empty()) << report.omitted[0];
+    const CompileResult second = load_deck(dir + "/out.k");
+    test::expect_same_model(first.model, second.model);
+    EXPECT_EQ(deck_text(second.model), test::read_file(dir + "/out.k"));
+}
+
 TEST(WriteDeck, CardsAreFixedWidthUnlessAValueDoesNotFit) {
     EXPECT_EQ(card_line({int_field(12), real_field(0.5), real_field(-2)}), "        12       0.5        -2");
     // 1/3 needs 18 characters: the card switches to free format rather than lose digits.

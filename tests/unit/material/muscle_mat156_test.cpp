@@ -2,6 +2,7 @@
 #include "material/muscle_mat156.hpp"
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -278,7 +279,9 @@ TEST(Mat156, EvaluationIsPureAndInPlaceSafe) {
 }
 
 TEST(Mat156, CachedCurveLookupEqualsCurveEvaluate) {
-    // Bit-identical to Curve::evaluate for random walks, jumps and out-of-range points.
+    // Curve::evaluate to round-off (one reciprocal of the segment width serves value and slope:
+    // a few ulp of the curve's scale, max y = 1 here) for random walks, jumps and out-of-range
+    // points; the segment found is the one Curve::evaluate interpolates on.
     const Fixture fx(1.0);
     std::mt19937 gen(42);
     std::uniform_real_distribution<real_t> jump(-0.5, 2.5), step(-0.01, 0.01);
@@ -287,7 +290,11 @@ TEST(Mat156, CachedCurveLookupEqualsCurveEvaluate) {
     for (int i = 0; i < 20000; ++i) {
         x = (i % 100 == 0) ? jump(gen) : x + step(gen);
         const CurveSample c = sample_curve(fx.svs, x, seg);
-        ASSERT_EQ(c.value, fx.svs.evaluate(x)) << x;
+        ASSERT_NEAR(c.value, fx.svs.evaluate(x), 4 * std::numeric_limits<real_t>::epsilon()) << x;
+        if (x > fx.svs.x.front() && x < fx.svs.x.back()) {
+            ASSERT_LE(fx.svs.x[static_cast<std::size_t>(seg)], x);
+            ASSERT_LT(x, fx.svs.x[static_cast<std::size_t>(seg) + 1]);
+        }
     }
     const Curve one{1, {0.5}, {3.0}};
     EXPECT_EQ(sample_curve(one, 0.1, seg).value, 3.0);

@@ -5,8 +5,11 @@
 #include <cmath>
 #include <sstream>
 
+#include <fmt/format.h>
+
 #include <gtest/gtest.h>
 
+#include "output/derived.hpp"
 #include "support/decks.hpp"
 #include "unit/output/output_decks.hpp"
 
@@ -22,10 +25,10 @@ struct Ran {
 // Runs the small deck with the ASCII writers into a fresh folder.
 Ran run_small(const std::string& name) {
     Ran r{test::compile_text(test::output_deck({})), {}, test::temp_dir(name)};
-    auto writers = make_ascii_histories(r.model, r.dir, r.model.control.end_time);
+    Workspace ws;
+    auto writers = make_ascii_histories(r.model, r.dir, r.model.control.end_time, &ws);
     std::vector<solver::Observer*> obs;
     for (auto& w : writers) obs.push_back(w.get());
-    Workspace ws;
     solver::RunOptions opt;
     opt.threads = 1;
     solver::run(r.model, r.state, ws, obs, opt);
@@ -140,6 +143,71 @@ TEST(LsdynaAscii, MuscleTrussesWriteTheMuscleDataLine) {
         EXPECT_NEAR(v, exact, 5e-4 * std::fabs(exact) + 1e-99) << "column " << k;
     }
     EXPECT_NEAR(s.blocks[0].muscle[7], 3.0, 1e-12);  // PIS x A x activation: 0.3 x 10 x 1
+}
+
+// The inten values of matsum's last block, per part.
+std::vector<double> last_inten(const std::string& path) {
+    std::vector<double> out;
+    for (const std::string& l : lines_of(test::read_file(path))) {
+        if (l.find(" time =") == 0) out.clear();
+        if (const auto at = l.find("inten="); at != std::string::npos) out.push_back(std::stod(l.substr(at + 6)));
+    }
+    return out;
+}
+
+TEST(LsdynaAscii, MatsumInternalEnergyIsThePartsStressWorkForEveryLaw) {
+    // A *MAT_156 truss pulled by an initial velocity next to an elastic one: matsum's inten comes
+    // from the per-task stress work (not the elastic formula, 0 for a muscle), so the parts add up
+    // to glstat's internal energy at the printed 4 digits.
+    const std::string deck =
+        "*KEYWORD\n*CONTROL_TERMINATION\n0.5\n*DATABASE_MATSUM\n0.25\n"
+        "*NODE\n1,0,0,0\n2,100,0,0\n3,0,10,0\n4,100,10,0\n*ELEMENT_BEAM\n1,1,1,2\n2,2,3,4\n"
+        "*PART\nmuscle\n1,1,1\n*PART\nsteel\n2,1,2\n*SECTION_BEAM\n1,3\n10.0\n"
+        "*MAT_MUSCLE\n1,1e-6,1.0,0.0,0.3,0.6,4.0,0.0\n1.0,1.0,1.0,1.0,0.0\n*MAT_ELASTIC\n2,7.85e-6,210.0,0.3\n"
+        "*BOUNDARY_SPC_NODE\n1,0,1,1,1\n3,0,1,1,1\n*INITIAL_VELOCITY_NODE\n2,5.0,0,0\n4,0.1,0,0\n*END\n";
+    const Model m = test::compile_text(deck);
+    const std::string dir = test::temp_dir("ascii_matsum_work");
+    State s;
+    Workspace ws;
+    auto writers = make_ascii_histories(m, dir, 0.5, &ws);
+    std::vector<solver::Observer*> obs;
+    for (auto& w : writers) obs.push_back(w.get());
+    solver::RunOptions opt;
+    opt.threads = 1;
+    solver::run(m, s, ws, obs, opt);
+    const std::vector<double> inten = last_inten(dir + "/matsum");
+    ASSERT_EQ(inten.size(), 2u);
+    EXPECT_NE(inten[0], 0.0);  // the muscle part has internal energy (the elastic formula gave 0)
+    EXPECT_NEAR(inten[0] + inten[1], s.energy.internal,
+                0.51e-3 * (std::fabs(inten[0]) + std::fabs(inten[1])) + 1e-98);
+    // Without the Workspace: the elastic strain energy from the stresses (0 for the muscle).
+    const auto fallback = compute_part_sums(m, s);
+    EXPECT_EQ(fallback[0].internal, 0.0);
+    EXPECT_GT(fallback[1].internal, 0.0);
+}
+
+TEST(LsdynaAscii, GlstatNamesTheElementWithTheSmallestStep) {
+    const Model m = test::compile_text(test::output_deck({}));
+    State s;
+    Workspace ws;
+    ws.end_time = m.control.end_time;
+    solver::initialise(m, s, ws);
+    const DtControl c = find_dt_control(m, s, ws);
+    ASSERT_NE(c.block, k_no_index);
+    EXPECT_FALSE(c.curve);
+    for (std::size_t b = 0; b < ws.elem_dt.size(); ++b)
+        for (real_t d : ws.elem_dt[b]) EXPECT_LE(ws.elem_dt[us(c.block)][us(c.element)], d);
+    // dt = TSSFAC x the smallest element step.
+    EXPECT_NEAR(s.dt, m.control.tssfac * ws.elem_dt[us(c.block)][us(c.element)], 1e-12 * s.dt);
+    const ElementBlock& blk = m.blocks[us(c.block)];
+    const std::string line = glstat_dt_line(m, s, &c);
+    EXPECT_EQ(line, fmt::format("\n\n dt of cycle       0 is controlled by {:<10}{:10d} of part{:10d}\n\n",
+                                blk.type == ElementType::truss ? "beam" : "solid", blk.element_ids[us(c.element)],
+                                m.parts[us(blk.part)].id));
+    EXPECT_EQ(glstat_dt_line(m, s, nullptr), "\n\n dt of cycle       0\n\n");
+    DtControl curve;
+    curve.curve = true;
+    EXPECT_EQ(glstat_dt_line(m, s, &curve), "\n\n dt of cycle       0 is controlled by load curve\n\n");
 }
 
 }  // namespace
