@@ -129,7 +129,10 @@ struct Resolver {
                                        std::pair{&mm->ssp_curve, "SSP"}})
                 if (*slot != k_no_index && curve_index.count(*slot) == 0 && is_curve_function(*slot)) {
                     if (slot == &mm->alm_curve) {  // activation: evaluated once per cycle (solver/function_drives.hpp)
-                        mm->alm_function = static_cast<index_t>(std::find_if(m.curve_functions.begin(), m.curve_functions.end(), [&](const CurveFunction& c) { return c.id == *slot; }) - m.curve_functions.begin());
+                        const auto wanted = *slot;  // (clang 14 cannot capture a structured binding)
+                        const auto it = std::find_if(m.curve_functions.begin(), m.curve_functions.end(),
+                                                     [wanted](const CurveFunction& c) { return c.id == wanted; });
+                        mm->alm_function = static_cast<index_t>(it - m.curve_functions.begin());
                         *slot = k_no_index;
                         continue;
                     }
