@@ -1,7 +1,7 @@
 # The two README commands. Everything else is plain CMake presets.
 JOBS ?= $(shell nproc)
 
-.PHONY: deps build demo test test-release test-asan bench clean
+.PHONY: deps build demo test test-release test-asan test-fuzz bench clean
 
 deps:
 	@bash scripts/install-deps.sh
@@ -21,7 +21,11 @@ test-asan: deps
 	cmake --build --preset asan -j $(JOBS) --target unit_tests
 	ctest --preset asan -j $(JOBS)
 
-test: test-release test-asan
+# The deck reader under libFuzzer (clang, ASan + UBSan) for 60 s on the project's decks.
+test-fuzz: deps
+	bash scripts/fuzz.sh 60 $(JOBS)
+
+test: test-release test-asan test-fuzz
 
 bench: build
 	build/release/bench/bench_tet4 --benchmark_counters_tabular=true

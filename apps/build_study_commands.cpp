@@ -23,6 +23,7 @@ struct BuildMuscleArgs {
     double length = 0, radius = 0, end_radius = 5, size = 5, activation = 0;
     int fibres = 16, volume_rings = 0;
     std::string surface;                   // closed surface file (.stl, .obj, .vtp, .vtk)
+    std::string passive = "viva";          // passive Ogden set (build::passive_tissue_preset)
     std::vector<double> origin, insertion; // line of action for a surface (mm)
 };
 
@@ -52,6 +53,7 @@ int build_muscle(const BuildMuscleArgs& a) {
         spec.insertion = {a.insertion[0], a.insertion[1], a.insertion[2]};
     }
     spec.element_size = a.size;
+    spec.passive = build::passive_tissue_preset(a.passive);
     spec.fibres.surface_fibres = a.fibres;
     spec.fibres.volume_rings = a.volume_rings;
     spec.active.activation = a.activation;
@@ -64,7 +66,7 @@ int build_muscle(const BuildMuscleArgs& a) {
 }
 
 struct BuildBicepsArgs {
-    std::string output = "biceps.k", ends = "both";
+    std::string output = "biceps.k", ends = "both", passive = "bosboom";
     double activation = 0, size = 5, end_time = 30;
     bool no_ball = false, lengthening = false;
 };
@@ -76,6 +78,7 @@ int build_biceps(const BuildBicepsArgs& a) {
     o.end_time = a.end_time;
     o.ball = !a.no_ball;
     o.lengthening = a.lengthening;
+    o.passive = build::passive_tissue_preset(a.passive);
     o.ends = a.ends == "one" ? build::BicepsEnds::one_fixed : build::BicepsEnds::both_fixed;
     const build::BicepsModel m = build::build_biceps(o);
     std::ofstream(a.output) << m.deck;
@@ -84,9 +87,11 @@ int build_biceps(const BuildBicepsArgs& a) {
 }
 
 struct StudyArgs {
-    std::string output = "results/biceps", resolution = "coarse";
+    std::string output = "results/biceps", resolution = "coarse", passive = "bosboom";
     std::vector<double> activations{0.0, 0.05, 0.1, 0.2, 0.5, 1.0};
     int jobs = 2;
+    bool no_plate = false;
+    double rise = -1, delay = -1, contraction_time = -1, contraction_rise = -1, reference = -1;  // < 0: default
     std::vector<std::string> cases{"shortening", "lengthening", "impact"};
 };
 
@@ -95,6 +100,16 @@ int study_biceps(const StudyArgs& a) {
     o.out_dir = a.output;
     o.activations.assign(a.activations.begin(), a.activations.end());
     o.jobs = a.jobs;
+    o.passive = a.passive;
+    o.plate = !a.no_plate;
+    if (a.rise >= 0) o.activation_rise = a.rise;
+    if (a.contraction_time > 0) o.contraction_time = a.contraction_time;
+    if (a.contraction_rise >= 0) o.contraction_rise = a.contraction_rise;
+    if (a.reference > 0) o.reference_indentation = a.reference;
+    if (a.delay >= 0) {
+        o.impact_time += a.delay - o.impact_delay;  // same time after the impact
+        o.impact_delay = a.delay;
+    }
     if (a.resolution == "paper") o.element_size = 5.0;
     else if (a.resolution != "coarse") throw std::runtime_error("--resolution must be coarse or paper");
     auto has = [&](const char* c) { return std::find(a.cases.begin(), a.cases.end(), c) != a.cases.end(); };
@@ -126,6 +141,8 @@ void add_build_and_study_commands(CLI::App& app, std::function<int()>& dispatch)
     muscle->add_option("--size", bm->size, "element size, mm (default 5, as the paper)");
     muscle->add_option("--fibres", bm->fibres, "surface fibres");
     muscle->add_option("--volume-rings", bm->volume_rings, "rings of fibres inside the volume");
+    muscle->add_option("--passive", bm->passive, "passive Ogden set: viva (Zhai 2019, default) or bosboom (Bosboom 2001)")
+        ->check(CLI::IsMember({"viva", "bosboom"}));
     muscle->add_option("--activation", bm->activation, "constant activation in [0, 1]");
     muscle->add_option("--surface", bm->surface, "closed surface to mesh instead of the fusiform shape (.stl, .obj, .vtp, .vtk)");
     muscle->add_option("--origin", bm->origin, "origin of the line of action X,Y,Z (mm; with --surface)")->delimiter(',');
@@ -139,6 +156,8 @@ void add_build_and_study_commands(CLI::App& app, std::function<int()>& dispatch)
     biceps->add_option("--activation", bb->activation, "constant activation in [0, 1]");
     biceps->add_option("--size", bb->size, "element size, mm");
     biceps->add_option("--end-time", bb->end_time, "end time, ms");
+    biceps->add_option("--passive", bb->passive, "passive Ogden set: bosboom (Bosboom 2001, default) or viva (Zhai 2019)")
+        ->check(CLI::IsMember({"viva", "bosboom"}));
     biceps->add_flag("--no-ball", bb->no_ball, "leave out the rigid ball");
     biceps->add_flag("--lengthening", bb->lengthening, "negative peak isometric stress (paper Fig. 15)");
     biceps->callback([bb, &dispatch] { dispatch = [bb] { return build_biceps(*bb); }; });
@@ -151,6 +170,18 @@ void add_build_and_study_commands(CLI::App& app, std::function<int()>& dispatch)
     sb->add_option("--activation", sa->activations, "activation levels")->delimiter(',');
     sb->add_option("--jobs", sa->jobs, "cases run in parallel");
     sb->add_option("--resolution", sa->resolution, "coarse (10 mm) or paper (5 mm)");
+    sb->add_option("--passive", sa->passive, "passive Ogden set: bosboom (Bosboom 2001, default) or viva (Zhai 2019)")
+        ->check(CLI::IsMember({"viva", "bosboom"}));
+    sb->add_flag("--no-plate", sa->no_plate, "leave out the rigid plate under the muscle");
+    sb->add_option("--rise", sa->rise, "activation rise time of the impact runs, ms (0 = step)")
+        ->check(CLI::NonNegativeNumber);
+    sb->add_option("--contraction-rise", sa->contraction_rise, "activation rise time of the shortening/lengthening runs, ms")
+        ->check(CLI::NonNegativeNumber);
+    sb->add_option("--reference-indentation", sa->reference, "depth of the secant stiffness, mm (default 5)")
+        ->check(CLI::PositiveNumber);
+    sb->add_option("--impact-delay", sa->delay, "time the ball reaches the muscle, ms")->check(CLI::PositiveNumber);
+    sb->add_option("--contraction-time", sa->contraction_time, "end time of the shortening/lengthening runs, ms")
+        ->check(CLI::PositiveNumber);
     sb->add_option("--cases", sa->cases, "shortening,lengthening,impact")->delimiter(',');
     sb->callback([sa, &dispatch] { dispatch = [sa] { return study_biceps(*sa); }; });
 }

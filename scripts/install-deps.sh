@@ -15,6 +15,7 @@ packages=(
   libbenchmark-dev                     # bench/
   gnuplot-nox                          # plots
   python3 python3-meshio               # independent VTU reader in tests
+  clang libclang-rt-14-dev             # libFuzzer + sanitizers for the deck-reader fuzz test
 )
 
 missing=()

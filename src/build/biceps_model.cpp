@@ -37,10 +37,20 @@ BicepsModel build_biceps(const BicepsOptions& o) {
     spec.element_size = o.element_size;
     spec.fibres.surface_fibres = o.surface_fibres;
     spec.peak_force = k_peak_force;
+    spec.passive = o.passive;
     spec.active.sigma0 = o.lengthening ? -k_specific_tension : k_specific_tension;
     spec.active.activation = o.activation;
-    if (o.activation_rise > 0)
-        spec.active.activation_curve = {{0.0, 0.0}, {o.activation_rise, o.activation}, {1e6, o.activation}};
+    if (o.activation_rise > 0) {
+        // Smooth rise a(t) = a (3 s^2 - 2 s^3), s = t / rise, sampled at 16 intervals: no kink at
+        // either end, so the isometric muscle is not set ringing (a linear ramp's kinks are).
+        spec.active.activation_curve.clear();
+        constexpr int n = 16;
+        for (int i = 0; i <= n; ++i) {
+            const real_t s = static_cast<real_t>(i) / n;
+            spec.active.activation_curve.emplace_back(s * o.activation_rise, o.activation * s * s * (3 - 2 * s));
+        }
+        spec.active.activation_curve.emplace_back(1e6, o.activation);
+    }
     MuscleSpec build_spec = spec;
     build_spec.active.sigma0 = k_specific_tension;  // areas from |sigma0|
     BuiltMuscle built = build_muscle(build_spec);
@@ -54,7 +64,7 @@ BicepsModel build_biceps(const BicepsOptions& o) {
                      o.lengthening ? "lengthening (negative PIS), " : "", o.ball ? "rigid-ball impact" : "no ball");
     d += "$ units: mm, ms, kg, kN, GPa. Built by `myodyn build biceps`; see docs/studies/biceps.md.\n";
     d += fmt::format("*CONTROL_TERMINATION\n{}\n", format_fixed_field(o.end_time, 10));
-    d += "*CONTROL_TIMESTEP\n       0.0       0.9\n";
+    d += fmt::format("*CONTROL_TIMESTEP\n       0.0{}\n", format_fixed_field(o.time_step_scale, 10));
     for (const char* db : {"GLSTAT", "NODOUT", "ELOUT", "SPCFORC", "RCFORC", "RWFORC"})
         d += fmt::format("*DATABASE_{}\n{}\n", db, format_fixed_field(o.output_interval, 10));
     d += fmt::format("*DATABASE_BINARY_D3PLOT\n{}\n", format_fixed_field(std::max(o.output_interval, o.end_time / 50), 10));
@@ -115,6 +125,8 @@ BicepsModel build_biceps(const BicepsOptions& o) {
             d += fmt::format("{:>8}{:>8}{:>8}{:>8}{:>8}{:>8}{:>8}{:>8}{:>8}{:>8}\n", ++elem0, 3, node0 + t[0] + 1,
                              node0 + t[1] + 1, node0 + t[2] + 1, n4, n4, n4, n4, n4);
         }
+        // The ball in nodout too: its displacement is the indentation, its acceleration the force.
+        d += fmt::format("*DATABASE_HISTORY_NODE\n{:>10}\n", out.ball_node);
         d += fmt::format("*INITIAL_VELOCITY_GENERATION\n{:>10}{:>10}{}{}{}{}\n", 3, 2, format_fixed_field(0, 10),
                          format_fixed_field(0, 10), format_fixed_field(0, 10), format_fixed_field(-o.ball_speed, 10));
         d += "       0.0       0.0       0.0       0.0       0.0       0.0\n";

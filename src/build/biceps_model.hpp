@@ -32,6 +32,10 @@ struct BicepsOptions {
     bool gravity = true;               // 9.806e-3 mm/ms^2 along -z
     bool plate = true;                 // rigid plate (a *RIGIDWALL_PLANAR) under the muscle
     real_t output_interval = 0.1;      // ms
+    real_t time_step_scale = 0.9;      // TSSFAC of *CONTROL_TIMESTEP
+    // Ogden set of the belly: Bosboom et al. 2001 (transverse compression in vivo, the ball's
+    // loading); docs/studies/biceps.md compares it with the VIVA+ set.
+    PassiveTissue passive = passive_tissue_preset("bosboom");
 };
 
 struct BicepsModel {

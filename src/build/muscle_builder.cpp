@@ -36,6 +36,21 @@ std::string ogden_card(id_t mid, const PassiveTissue& p, const std::string& titl
 
 }  // namespace
 
+PassiveTissue passive_tissue_preset(std::string_view name) {
+    PassiveTissue p;  // defaults are the VIVA+ set
+    if (name == "viva") return p;
+    if (name == "bosboom") {
+        // Bosboom et al. 2001: W = 2 mu / alpha^2 (sum lambda_i^alpha - 3), mu = 15.6 kPa the initial
+        // shear modulus; LS-DYNA's W = sum MU_j / ALPHA_j (...) so MU1 = 2 mu / alpha.
+        constexpr real_t shear = 15.6e-6, alpha = 21.4;  // GPa, -
+        p.mu = {2.0 * shear / alpha};
+        p.alpha = {alpha};
+        p.source = "Bosboom et al. 2001 transverse-compression Ogden set";
+        return p;
+    }
+    throw std::runtime_error(fmt::format("unknown passive tissue set '{}': use viva or bosboom", name));
+}
+
 BuiltMuscle build_muscle(MuscleSpec& spec) {
     if (!(spec.peak_force > 0))
         throw std::runtime_error(fmt::format("muscle '{}': peak isometric force must be positive, got {}", spec.name,
@@ -82,7 +97,7 @@ std::string muscle_keywords(const MuscleSpec& spec, const BuiltMuscle& b, const 
     s += fmt::format("*PART\n{} passive tissue\n{:>10}{:>10}{:>10}\n", spec.name, tissue, base.section + 1,
                      base.material + 1);
     s += fmt::format("*SECTION_SOLID\n{:>10}{:>10}\n", base.section + 1, spec.passive.tet_elform);
-    s += ogden_card(base.material + 1, spec.passive, spec.name + " passive (VIVA+ muscle Ogden set)");
+    s += ogden_card(base.material + 1, spec.passive, spec.name + " passive (" + spec.passive.source + ")");
     s += fmt::format("*PART\n{} fibres\n{:>10}{:>10}{:>10}\n", spec.name, fibre, base.section + 2, base.material + 2);
     s += fmt::format("*SECTION_BEAM\n{:>10}{:>10}\n{}\n", base.section + 2, 3, format_fixed_field(b.fibre_area, 10));
     HillMat156Card card;

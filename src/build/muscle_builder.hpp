@@ -6,6 +6,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "build/fibres.hpp"
@@ -24,7 +25,17 @@ struct PassiveTissue {
     std::vector<real_t> mu{8.0e-7};
     std::vector<real_t> alpha{8.0};
     int tet_elform = 10;        // *SECTION_SOLID ELFORM (10, or 13 for nodal-pressure tets)
+    std::string source = "VIVA+ muscle Ogden set";  // written into the material title
 };
+
+// Named passive sets (docs/studies/biceps.md, "Passive tissue"):
+//   viva    - VIVA+ open HBM muscle (Zhai et al. 2019, uniaxial tension fit at 1e-2/s):
+//             MU1 = 8e-7 GPa, ALPHA1 = 8, PR 0.49 (G0 = 3.2 kPa);
+//   bosboom - Bosboom et al. 2001, J Biomech 34:1365, rat tibialis anterior under in-vivo
+//             transverse compression: shear modulus 15.6 kPa, alpha 21.4, i.e. LS-DYNA
+//             MU1 = 2 mu / alpha = 1.458e-6 GPa, ALPHA1 = 21.4, PR 0.49 (G0 = 15.6 kPa).
+// Throws std::runtime_error naming the valid sets for any other name.
+PassiveTissue passive_tissue_preset(std::string_view name);
 
 // Active part, *MAT_156 (units: GPa, ms).
 struct ActiveFibres {

@@ -42,8 +42,30 @@ inline void distinct_eigenvector(const real_t d[6], real_t eta, real_t v[3]) {
             best_n2 = n2;
         }
     }
+    if (best_n2 > 0) {
+        const real_t inv = 1.0 / std::sqrt(best_n2);
+        for (int j = 0; j < 3; ++j) v[j] = c[best][j] * inv;
+        return;
+    }
+    // D - eta I of rank 1 (eta a double root: only reachable through round-off): D - eta I is a
+    // multiple of w w^T with w the distinct eigenvector, so take its largest row.
+    const real_t* rows[3] = {r0, r1, r2};
+    best = 0;
+    best_n2 = dot3(r0, r0);
+    for (int k = 1; k < 3; ++k) {
+        const real_t n2 = dot3(rows[k], rows[k]);
+        if (n2 > best_n2) {
+            best = k;
+            best_n2 = n2;
+        }
+    }
+    if (!(best_n2 > 0)) {  // D = eta I: any vector
+        v[0] = 1;
+        v[1] = v[2] = 0;
+        return;
+    }
     const real_t inv = 1.0 / std::sqrt(best_n2);
-    for (int j = 0; j < 3; ++j) v[j] = c[best][j] * inv;
+    for (int j = 0; j < 3; ++j) v[j] = rows[best][j] * inv;
 }
 
 // A unit vector u orthogonal to the unit vector v: v crossed with the axis it is least aligned to.
@@ -95,6 +117,25 @@ SymEigen3 eigen_sym3(const real_t a[6]) {
     }
     const real_t inv_scale = 1.0 / scale;
     for (real_t& x : d) x *= inv_scale;
+    // When the deviator is at round-off level of the mean, subtracting the rounded mean leaves a
+    // trace as large as the deviator itself (e.g. {a, b, a} one ulp apart gives {1, 0, 1} after
+    // scaling); Smith's formula needs a traceless D, so centre once more (exact to round-off now).
+    const real_t tr3 = (d[0] + d[1] + d[2]) / 3.0;
+    d[0] -= tr3;
+    d[1] -= tr3;
+    d[2] -= tr3;
+    // Re-scale what is left (it may be all of D, or nothing: {x, x, x} with a rounded mean).
+    real_t rescale = 0;
+    for (real_t x : d) rescale = std::max(rescale, std::fabs(x));
+    if (!(rescale > 0)) {
+        for (int k = 0; k < 3; ++k) {
+            r.value[k] = mean + scale * tr3;
+            for (int j = 0; j < 3; ++j) r.vector[k][j] = (j == k) ? 1.0 : 0.0;
+        }
+        return r;
+    }
+    const real_t inv_rescale = 1.0 / rescale;
+    for (real_t& x : d) x *= inv_rescale;
 
     // Deviatoric invariants of the scaled D (|D_ij| <= 1, so J2 >= 1/2: no underflow, no 0/0).
     const real_t j2 = 0.5 * (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) + d[3] * d[3] + d[4] * d[4] + d[5] * d[5];
@@ -138,10 +179,10 @@ SymEigen3 eigen_sym3(const real_t a[6]) {
     if (vals[order[1]] < vals[order[2]]) std::swap(order[1], order[2]);
     if (vals[order[0]] < vals[order[1]]) std::swap(order[0], order[1]);
     for (int k = 0; k < 2; ++k) {
-        r.value[k] = mean + scale * vals[order[k]];
+        r.value[k] = mean + scale * (tr3 + rescale * vals[order[k]]);
         for (int j = 0; j < 3; ++j) r.vector[k][j] = vecs[order[k]][j];
     }
-    r.value[2] = mean + scale * vals[order[2]];
+    r.value[2] = mean + scale * (tr3 + rescale * vals[order[2]]);
     cross3(r.vector[0], r.vector[1], r.vector[2]);  // right-handed; same line as vecs[order[2]]
     return r;
 }

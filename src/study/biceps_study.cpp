@@ -34,6 +34,7 @@ struct PreparedCase {
     id_t ball_node = 0;   // a node of the rigid ball (impact)
     real_t ball_mass = 0;
     real_t impact_time = 0;  // ms: when the ball reaches the muscle
+    real_t reference_indentation = 0;  // mm
 };
 
 PreparedCase prepare_case(const BicepsStudyOptions& o, const std::string& kind, real_t activation) {
@@ -48,8 +49,10 @@ PreparedCase prepare_case(const BicepsStudyOptions& o, const std::string& kind, 
     b.output_interval = 0.1;
     b.plate = o.plate;
     b.gravity = o.gravity;
+    b.passive = build::passive_tissue_preset(o.passive);
+    b.activation_rise = kind == "impact" ? o.activation_rise : o.contraction_rise;
     if (kind == "impact") {
-        b.activation_rise = o.activation_rise;
+        b.time_step_scale = o.impact_time_step_scale;
         b.ball_gap = std::max(real_t{0.5}, o.impact_delay * b.ball_speed);
     }
     const build::BicepsModel model = build::build_biceps(b);
@@ -66,6 +69,7 @@ PreparedCase prepare_case(const BicepsStudyOptions& o, const std::string& kind, 
     c.ball_node = model.ball_node;
     c.ball_mass = b.ball_mass;
     c.impact_time = kind == "impact" ? b.ball_gap / b.ball_speed : 0;
+    c.reference_indentation = o.reference_indentation;
     return c;
 }
 
@@ -98,6 +102,21 @@ void measure(PreparedCase& c, const NodeTrace& watch, const NodeTrace* ball) {
     if (hi > lo) r.peak_force = c.ball_mass * (ball->velocity[hi][2] - ball->velocity[lo][2]) / (t[hi] - t[lo]);
     if (r.peak_displacement > 0) r.stiffness = r.peak_force / r.peak_displacement;
     r.rebound_speed = ball->velocity.back()[2];
+    // Secant stiffness at the reference indentation: the ball's own travel since it arrived, and
+    // its speed where that travel first reaches d_ref (linear between samples).
+    std::size_t a = 0;
+    while (a + 1 < t.size() && t[a + 1] <= c.impact_time) ++a;
+    const real_t z0 = ball->displacement[a][2], v0 = ball->velocity[a][2];
+    const real_t d_ref = c.reference_indentation;
+    for (std::size_t i = a + 1; i < t.size(); ++i) {
+        const real_t d1 = z0 - ball->displacement[i][2];
+        if (d1 < d_ref) continue;
+        const real_t d0 = z0 - ball->displacement[i - 1][2];
+        const real_t w = d1 > d0 ? (d_ref - d0) / (d1 - d0) : 1.0;
+        const real_t v = ball->velocity[i - 1][2] + w * (ball->velocity[i][2] - ball->velocity[i - 1][2]);
+        r.secant_stiffness = c.ball_mass * (v0 * v0 - v * v) / (d_ref * d_ref);
+        break;
+    }
 }
 
 void run_case(PreparedCase& c) {

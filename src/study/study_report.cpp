@@ -49,14 +49,17 @@ void plot_curves(const std::string& dir, const std::string& kind, std::size_t n_
     std::system(fmt::format("gnuplot '{}' > /dev/null 2>&1", path).c_str());
 }
 
-void plot_stiffness(const std::string& dir) {
+void plot_stiffness(const std::string& dir, real_t reference_indentation) {
     const std::string path = dir + "/plot_stiffness.gp";
     std::ofstream(path) << fmt::format(
         "set terminal pngcairo size 900,600 noenhanced\nset output '{0}/stiffness.png'\nset datafile separator ','\n"
-        "set grid\nset title 'Isometric biceps hit by a 100 g ball at 10 km/h: stiffness at maximum displacement'\n"
+        "set grid\nset key top left\nset title 'Isometric biceps hit by a 100 g ball at 10 km/h: stiffness (Fig. 19)'\n"
         "set xlabel 'activation'\nset ylabel 'stiffness (kN/mm)'\n"
-        "plot '{0}/results.csv' using ($2):(strcol(3) eq 'impact' ? $7 : 1/0) with linespoints lw 2 pt 7 title 'myodyn'\n",
-        dir);
+        "plot '{0}/results.csv' using ($2):(strcol(3) eq 'impact' && strcol(4) eq 'normal' ? $7 : 1/0) with linespoints "
+        "lw 2 pt 7 title 'F/d at the maximum indentation (the paper)', \\\n"
+        "     '{0}/results.csv' using ($2):(strcol(3) eq 'impact' && strcol(4) eq 'normal' ? $8 : 1/0) with linespoints "
+        "lw 2 pt 5 title 'secant at {1:g} mm: m (v0^2 - v^2) / d^2'\n",
+        dir, reference_indentation);
     std::system(fmt::format("gnuplot '{}' > /dev/null 2>&1", path).c_str());
 }
 
@@ -104,12 +107,13 @@ void write_biceps_results(const BicepsStudyOptions& o, const std::vector<CaseRes
     const std::string dir = o.out_dir;
     {
         std::ofstream out(dir + "/results.csv");
-        out << "case,activation,kind,status,peak_displacement_mm,peak_time_ms,stiffness_kn_per_mm,peak_force_kn,"
-               "rebound_speed_mm_per_ms,energy_error,wall_seconds\n";
+        out << "case,activation,kind,status,peak_displacement_mm,peak_time_ms,stiffness_kn_per_mm,"
+               "secant_stiffness_kn_per_mm,peak_force_kn,rebound_speed_mm_per_ms,energy_error,wall_seconds\n";
         for (const auto& r : rs)
-            out << fmt::format("{},{:.4g},{},{},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.3e},{:.3f}\n", r.name, r.activation,
-                               r.kind, r.status.substr(0, r.status.find(':')), r.peak_displacement, r.peak_time,
-                               r.stiffness, r.peak_force, r.rebound_speed, r.energy_error, r.wall_seconds);
+            out << fmt::format("{},{:.4g},{},{},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.3e},{:.3f}\n", r.name,
+                               r.activation, r.kind, r.status.substr(0, r.status.find(':')), r.peak_displacement,
+                               r.peak_time, r.stiffness, r.secant_stiffness, r.peak_force, r.rebound_speed,
+                               r.energy_error, r.wall_seconds);
     }
     const bool plots = gnuplot_available();
     std::string md = "# Biceps study (paper section 4.1, Figs. 15-19)\n\n";
@@ -133,19 +137,23 @@ void write_biceps_results(const BicepsStudyOptions& o, const std::vector<CaseRes
         write_curves(dir + "/curves_" + k.kind + ".csv", sel);
         if (plots) plot_curves(dir, k.kind, sel.size(), k.title, k.ylabel);
         md += fmt::format("## {}\n\n![{}]({}.png)\n\n| activation | status | peak displacement (mm) | at (ms) |{}\n|---|---|---|---|{}\n",
-                          k.title, k.kind, k.kind, std::string(k.kind) == "impact" ? " force (kN) | stiffness (kN/mm) | rebound (m/s) |" : "",
-                          std::string(k.kind) == "impact" ? "---|---|---|" : "");
+                          k.title, k.kind, k.kind, std::string(k.kind) == "impact" ? " force (kN) | F/d (kN/mm) | secant (kN/mm) | rebound (m/s) |" : "",
+                          std::string(k.kind) == "impact" ? "---|---|---|---|" : "");
         for (const auto* r : sel)
             md += fmt::format("| {:.2f} | {} | {:.4g} | {:.4g} |{}\n", r->activation, r->status.substr(0, 40),
                               r->peak_displacement, r->peak_time,
-                              std::string(k.kind) == "impact" ? fmt::format(" {:.4g} | {:.4g} | {:.3g} |", r->peak_force, r->stiffness, r->rebound_speed)
+                              std::string(k.kind) == "impact" ? fmt::format(" {:.4g} | {:.4g} | {:.4g} | {:.3g} |", r->peak_force, r->stiffness,
+                                                                          r->secant_stiffness, r->rebound_speed)
                                                               : "");
         md += "\n";
         if (std::string(k.kind) == "impact") {
             md += trend_line("Peak indentation", sel, &CaseResult::peak_displacement, "mm", false,
                              "falls with activation (the active muscle is stiffer, Fig. 18)");
-            md += trend_line("Stiffness F/d at the maximum indentation", sel, &CaseResult::stiffness, "kN/mm", true,
-                             "grows with activation (Fig. 19)");
+            md += trend_line(fmt::format("Secant stiffness at {:g} mm indentation, m (v0^2 - v^2) / d^2",
+                                         o.reference_indentation).c_str(),
+                             sel, &CaseResult::secant_stiffness, "kN/mm", true, "grows with activation (Fig. 19)");
+            md += trend_line("Stiffness F/d at the maximum indentation (the paper's definition)", sel,
+                             &CaseResult::stiffness, "kN/mm", true, "grows with activation (Fig. 19)");
             std::vector<CaseResult> energy(sel.size());
             std::vector<const CaseResult*> energy_ptr;
             for (std::size_t i = 0; i < sel.size(); ++i) {
@@ -161,12 +169,17 @@ void write_biceps_results(const BicepsStudyOptions& o, const std::vector<CaseRes
         }
         md += "\n";
     }
-    if (plots && !of_kind(rs, "impact").empty()) plot_stiffness(dir);
+    if (plots && !of_kind(rs, "impact").empty()) plot_stiffness(dir, o.reference_indentation);
     md += "## Notes\n\n"
           "- The paper's Fig. 19 reports stiffness rising with activation without numbers, and its Fig. 16 plots "
           "displacements without a scale; the comparison is therefore of trends.\n"
           "- The paper's eq. 3 has a sign typo; myodyn uses the Hill hyperbola (1+v)/(1-v/c_short) "
           "(docs/materials/mat156.md).\n"
+          "- Stiffness. The paper's F/d at the maximum indentation compares each run at a different depth on a "
+          "strongly hardening curve: the passive muscle is pressed further into the plate, where its curve is "
+          "steepest, so this ratio need not grow with activation even though the active muscle is stiffer at every "
+          "equal depth. The secant stiffness at a common depth compares the runs at equal deformation; it is "
+          "computed from the ball's speed (no differentiation), m (v0^2 - v^2) / d^2 (docs/studies/biceps.md).\n"
           "- Lengthening uses a negative peak isometric stress, as the paper did; its passive element is then off "
           "(SSP > 0), since an exponential passive law scaled by a negative stress would push when stretched.\n";
     std::ofstream(dir + "/report.md") << md;

@@ -36,12 +36,19 @@ TEST(BicepsImpact, ActivationReducesTheIndentationAndEnergyIsAccountedFor) {
         EXPECT_LT(r.rebound_speed, 2.778) << r.name;
     }
     // The passive run balances energy to round-off level; the active one to 3% (the bound:
-    // the active fibres' work enters the internal energy, ringing tissue dissipates through bulk
-    // viscosity).
+    // the fibres' force-velocity damper is integrated explicitly, its error falls as dt^2, which
+    // is why the impact runs use TSSFAC 0.45; measured 6.4e-3 at a = 0.2).
     EXPECT_LT(results[0].energy_error, 1e-3);
     EXPECT_LT(results[1].energy_error, 0.03);
-    // The paper's trend: an activated muscle is stiffer, so the same ball indents it less.
+    // The paper's trend: an activated muscle is stiffer, so the same ball indents it less, and at
+    // equal indentation (the secant at the reference depth) it has taken more of the ball's energy.
     EXPECT_LT(results[1].peak_displacement, results[0].peak_displacement);
+    EXPECT_GT(results[0].secant_stiffness, 0.0);
+    EXPECT_GT(results[1].secant_stiffness, results[0].secant_stiffness);
+    // The secant is the energy the ball lost by the reference depth, m (v0^2 - v^2) / d^2: it can
+    // never exceed the ball's whole kinetic energy at that depth.
+    const real_t cap = 0.1 * (10.0 / 3.6) * (10.0 / 3.6) / (o.reference_indentation * o.reference_indentation);
+    for (const auto& r : results) EXPECT_LT(r.secant_stiffness, cap) << r.name;
 }
 
 }  // namespace

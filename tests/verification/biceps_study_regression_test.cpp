@@ -6,7 +6,7 @@
 // Tolerances, and why:
 // - case, kind, status: exact (a run that turns unstable, or stops being so, is a change).
 // - activation: exact (it is an input).
-// - peak displacement and force, stiffness, rebound speed: 1e-4 relative. The reference is written
+// - peak displacement and force, both stiffnesses, rebound speed: 1e-4 relative. The reference is written
 //   by the same compiler and Debian packages (GCC 12, Gmsh 4.11) as CI and every case runs on one
 //   thread, so the same code reproduces it bit for bit; the margin only absorbs printing. These
 //   runs amplify round-off strongly (a soft belly buckled by its fibres, contact switching on and
@@ -91,7 +91,8 @@ TEST(BicepsStudyRegression, CoarseStudyMatchesTheReferenceAndThePapersTrends) {
         EXPECT_EQ(num(a, "activation"), num(b, "activation")) << what;
         EXPECT_EQ(a.at("status"), b.at("status")) << what;
         if (b.at("status") != "normal") continue;
-        for (const char* key : {"peak_displacement_mm", "stiffness_kn_per_mm", "peak_force_kn", "rebound_speed_mm_per_ms"})
+        for (const char* key : {"peak_displacement_mm", "stiffness_kn_per_mm", "secant_stiffness_kn_per_mm",
+                                "peak_force_kn", "rebound_speed_mm_per_ms"})
             EXPECT_NEAR(num(a, key), num(b, key), 1e-4 * std::fabs(num(b, key)) + 1e-12) << what << " " << key;
         EXPECT_NEAR(num(a, "peak_time_ms"), num(b, "peak_time_ms"), 0.15) << what;
         EXPECT_NEAR(num(a, "energy_error"), num(b, "energy_error"), 1e-4 + 1e-2 * std::fabs(num(b, "energy_error")))
@@ -105,15 +106,18 @@ TEST(BicepsStudyRegression, CoarseStudyMatchesTheReferenceAndThePapersTrends) {
         std::vector<const study::CaseResult*> normal;
         for (const auto& r : results)
             if (r.kind == kind && r.status == "normal") normal.push_back(&r);
-        // Shortening and the impact run normally up to a = 1 and 0.5; with a negative peak stress
-        // the surface fibres buckle the soft belly from a = 0.2 on (an element inverts; the
-        // paper's lengthening mechanism, docs/studies/biceps.md), so its trend has three points.
-        const std::size_t need = kind == "lengthening" ? 3u : kind == "impact" ? 5u : 6u;
+        // With the transverse-compression tissue set (Bosboom et al. 2001) and smooth activation
+        // rises every run ends normally, up to a = 1 in all three kinds.
+        const std::size_t need = 6u;
         ASSERT_GE(normal.size(), need) << kind << ": fewer runs ended normally than the reference\n" << log.str();
         for (std::size_t i = 1; i < normal.size(); ++i) {
-            if (kind == "impact")
+            if (kind == "impact") {
                 EXPECT_LT(normal[i]->peak_displacement, normal[i - 1]->peak_displacement) << normal[i]->name;
-            else
+                // Fig. 19: the active muscle is stiffer. Compared at equal indentation (the secant
+                // at the reference depth); the paper's F/d at each run's own maximum is reported
+                // but does not rise at low activation here (docs/studies/biceps.md, "Stiffness").
+                EXPECT_GT(normal[i]->secant_stiffness, normal[i - 1]->secant_stiffness) << normal[i]->name;
+            } else
                 EXPECT_GT(normal[i]->peak_displacement, normal[i - 1]->peak_displacement) << normal[i]->name;
         }
     }

@@ -95,7 +95,8 @@ double sliding_distance(bool rigid, double mu, double v0) {
     deck += gravity() + wall(mu, rigid ? "*CONTROL_CONTACT\n0.1,1.0\n" : "");
     deck += fmt::format("*INITIAL_VELOCITY\n0\n{:.17g},0.0,0.0\n", v0);
     const double t_stop = v0 / (mu * k_g);
-    deck += fmt::format("{}*CONTROL_TERMINATION\n{:.17g}\n*END\n", rigid ? "*CONTROL_TIMESTEP\n0.02\n" : "",
+    // Free format (trailing comma): a 17-digit end time would spill out of its 10 columns into ENDCYC.
+    deck += fmt::format("{}*CONTROL_TERMINATION\n{:.17g},\n*END\n", rigid ? "*CONTROL_TIMESTEP\n0.02\n" : "",
                         1.15 * t_stop);
     const Model model = test::compile_text(deck);
     double lowest = 0;

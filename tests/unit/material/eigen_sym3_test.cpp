@@ -5,6 +5,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "support/material_point.hpp"
@@ -133,6 +134,45 @@ TEST(EigenSym3, NoNaNForExtremeButFiniteInput) {
         for (int k = 0; k < 3; ++k) {
             EXPECT_TRUE(std::isfinite(e.value[k]));
             for (int j = 0; j < 3; ++j) EXPECT_TRUE(std::isfinite(e.vector[k][j]));
+        }
+    }
+}
+
+// Diagonals whose entries differ by an ulp or two: the rounded mean leaves a deviator that is not
+// traceless ({a, b, a} one ulp apart became {1, 0, 1} after scaling, D - eta I had rank 1 and the
+// eigenvector was 0/0). Found as a NaN in a tet of a resting Ogden muscle (alpha = 21.4, b - I
+// ~ 2^-51 on the diagonal). Every pattern of 0, 1 or 2 ulps on every diagonal, at several
+// magnitudes, with and without a tiny off-diagonal term.
+TEST(EigenSym3, DiagonalsAFewUlpsApartStayFinite) {
+    for (real_t base : {0x1p-51, 1.0, 3.7e-9, 1e-200, 5e100}) {
+        for (int p = 0; p < 27; ++p) {
+            for (real_t off : {0.0, base * 0x1p-60}) {
+                const int ulps[3] = {p % 3, (p / 3) % 3, p / 9};
+                real_t a[6] = {base, base, base, off, 0, 0};
+                for (int k = 0; k < 3; ++k)
+                    for (int u = 0; u < ulps[k]; ++u) a[k] = std::nextafter(a[k], 2 * a[k]);
+                const SymEigen3 e = eigen_sym3(a);
+                for (int k = 0; k < 3; ++k) {
+                    ASSERT_TRUE(std::isfinite(e.value[k])) << "base " << base << " pattern " << p;
+                    for (int j = 0; j < 3; ++j) ASSERT_TRUE(std::isfinite(e.vector[k][j]));
+                    // Eigenvalues within the diagonal's range (Gershgorin, the off term is tiny).
+                    EXPECT_GE(e.value[k], base * (1 - 1e-15));
+                    EXPECT_LE(e.value[k], a[0] + a[1] + a[2] - 2 * base + base * 1e-15);
+                }
+                // The deviator is below the resolution of the values here, so the accuracy is a
+                // few ulps of the mean rather than 1e-13 of the deviator: residual and
+                // orthonormality to that level.
+                const real_t tol = 8 * std::numeric_limits<real_t>::epsilon() * base;
+                const real_t A[3][3] = {{a[0], a[3], a[5]}, {a[3], a[1], a[4]}, {a[5], a[4], a[2]}};
+                for (int k = 0; k < 3; ++k) {
+                    const real_t* v = e.vector[k];
+                    for (int i = 0; i < 3; ++i)
+                        EXPECT_LE(std::fabs(A[i][0] * v[0] + A[i][1] * v[1] + A[i][2] * v[2] - e.value[k] * v[i]), tol);
+                    for (int m = 0; m < 3; ++m)
+                        EXPECT_NEAR(v[0] * e.vector[m][0] + v[1] * e.vector[m][1] + v[2] * e.vector[m][2],
+                                    k == m ? 1.0 : 0.0, 1e-14);
+                }
+            }
         }
     }
 }
