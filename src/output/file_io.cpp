@@ -36,11 +36,15 @@ void write_all(int fd, std::string_view bytes, const std::string& path) {
 }  // namespace
 
 void write_file_atomically(const std::string& path, std::string_view bytes, bool sync) {
+    write_file_atomically(path, std::span<const std::string_view>(&bytes, 1), sync);
+}
+
+void write_file_atomically(const std::string& path, std::span<const std::string_view> pieces, bool sync) {
     const std::string tmp = path + ".tmp";
     const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
     if (fd < 0) fail("create", tmp);
     try {
-        write_all(fd, bytes, tmp);
+        for (std::string_view bytes : pieces) write_all(fd, bytes, tmp);
         if (sync && ::fsync(fd) != 0) fail("sync", tmp);
     } catch (...) {
         ::close(fd);

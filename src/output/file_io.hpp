@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <cstring>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -16,6 +17,8 @@ namespace myodyn::output {
 // Writes `bytes` to `path` through `path + ".tmp"` and a rename. With `sync`, the data reach
 // the disk before the rename (used for checkpoints).
 void write_file_atomically(const std::string& path, std::string_view bytes, bool sync = false);
+// The same for a file given as consecutive pieces (written in order, never joined in memory).
+void write_file_atomically(const std::string& path, std::span<const std::string_view> pieces, bool sync = false);
 
 // Reads a whole file; throws std::runtime_error naming the path when it cannot.
 std::string read_whole_file(const std::string& path);

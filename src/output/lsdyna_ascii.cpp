@@ -4,6 +4,7 @@
 #include <cmath>
 #include <ctime>
 #include <limits>
+#include <tuple>
 #include <variant>
 
 #include <fmt/format.h>
@@ -293,9 +294,25 @@ private:
     bool resumed_ = false;
 };
 
+// Mass of the nodes of surface `side` that carry a contact force at the last contact call
+// (ContactState::force, the sum over all interfaces: a node shared by two interfaces counts in
+// both when either pushes it), summed in node order.
+real_t contact_mass(const Model& m, const State& s, const contact::Surface& side) {
+    const auto& local = m.contact.local_of_node;
+    const auto& force = s.contact.force;
+    real_t mass = 0;
+    for (index_t n : side.nodes) {
+        const index_t k = us(n) < local.size() ? local[us(n)] : k_no_index;
+        if (k == k_no_index || 3 * us(k) + 2 >= force.size() || us(n) >= s.mass.size()) continue;
+        const real_t* f = &force[3 * us(k)];
+        if (f[0] != 0 || f[1] != 0 || f[2] != 0) mass += s.mass[us(n)];
+    }
+    return mass;
+}
+
 // rcforc: per interface, the slave side's line, then the master side's (the contact force on
-// that side's nodes, rcforc.csv's values). The contact does not report the mass of the nodes in
-// contact: the mass field is 0. Single-surface contacts get LS-DYNA's note line instead.
+// that side's nodes, rcforc.csv's values; mass: that of the side's nodes in contact, see
+// contact_mass). Single-surface contacts get LS-DYNA's note line instead.
 class RcforcAscii final : public HistoryFile {
 public:
     using HistoryFile::HistoryFile;
@@ -319,9 +336,10 @@ protected:
                 continue;
             }
             const auto& r = s.contact.resultants[i];
-            for (const auto& [side, f] : {std::pair{"slave ", &r.slave}, std::pair{"master", &r.master}})
+            const real_t mass[2] = {contact_mass(m, s, c.a), contact_mass(m, s, c.b)};
+            for (const auto& [side, f, mi] : {std::tuple{"slave ", &r.slave, 0}, std::tuple{"master", &r.master, 1}})
                 b += fmt::format("  {}{:11d} time{}  x {}  y {}  z {} mass {}\n", side, c.id, e(s.time, 12, 5),
-                                 e((*f)[0], 12, 5), e((*f)[1], 12, 5), e((*f)[2], 12, 5), e(0, 12, 5));
+                                 e((*f)[0], 12, 5), e((*f)[1], 12, 5), e((*f)[2], 12, 5), e(mass[mi], 12, 5));
         }
         return b;
     }

@@ -4,6 +4,10 @@
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <span>
+#include <stdexcept>
+#include <string_view>
+#include <variant>
 
 #include <fmt/format.h>
 #include <zlib.h>
@@ -39,41 +43,39 @@ int hex_cell(const index_t* n, index_t out[8], int& count) {
     return k_vtk_hexahedron;
 }
 constexpr auto k_muscle_fields = static_cast<std::size_t>(element::k_muscle_fields);  // BlockState::muscle columns
-
-// One data array on its way into the appended section.
-struct Array {
-    std::string xml_parent;  // "PointData", "CellData", "Points", "Cells", "FieldData"
-    std::string name;
-    const char* type;        // VTK type name
-    int components;
-    std::string raw;         // uncompressed little-endian values
-    std::string compressed;  // the appended bytes (static arrays: compressed once per run)
-};
+constexpr std::ptrdiff_t k_parallel_elements = 16384;  // fill loops run in parallel above this size
 
 template <class T>
 void append_raw(std::string& raw, const T& v) {
     raw.append(reinterpret_cast<const char*>(&v), sizeof(T));
 }
 
-// A zlib stream kept per thread: deflateReset instead of compress2 avoids allocating and
-// clearing the compressor's tables (about 400 kB) for every block.
+// How a block is compressed.
+enum class Coding {
+    lz77,    // zlib level 1: the static integer arrays (ids and connectivity repeat byte patterns)
+    rle,     // Z_RLE: runs, then Huffman codes of the bytes
+    stored,  // level 0: a zlib stream of stored blocks (a copy and a checksum)
+};
+
+// A zlib stream kept per thread and coding: deflateReset instead of compress2 avoids allocating
+// and clearing the compressor's tables (about 400 kB) for every block.
 class Deflater {
 public:
-    // Level 1, default strategy: measured faster and half the size of Z_RLE on simulation data.
-    Deflater() { ok_ = deflateInit(&z_, Z_BEST_SPEED) == Z_OK; }
+    explicit Deflater(Coding c) {
+        const int level = c == Coding::stored ? 0 : Z_BEST_SPEED;
+        ok_ = deflateInit2(&z_, level, Z_DEFLATED, 15, 8, c == Coding::rle ? Z_RLE : Z_DEFAULT_STRATEGY) == Z_OK;
+    }
     ~Deflater() { deflateEnd(&z_); }
     Deflater(const Deflater&) = delete;
     Deflater& operator=(const Deflater&) = delete;
-    bool compress(const char* in, std::size_t n, std::string& out) {
-        if (!ok_ || deflateReset(&z_) != Z_OK) return false;
-        out.resize(deflateBound(&z_, static_cast<uLong>(n)));
+    // Compresses in[0, n) into out[0, capacity) as one zlib stream; its size, 0 on failure.
+    std::size_t compress(const char* in, std::size_t n, char* out, std::size_t capacity) {
+        if (!ok_ || deflateReset(&z_) != Z_OK) return 0;
         z_.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(in));
         z_.avail_in = static_cast<uInt>(n);
-        z_.next_out = reinterpret_cast<Bytef*>(out.data());
-        z_.avail_out = static_cast<uInt>(out.size());
-        const bool done = deflate(&z_, Z_FINISH) == Z_STREAM_END;
-        out.resize(z_.total_out);
-        return done;
+        z_.next_out = reinterpret_cast<Bytef*>(out);
+        z_.avail_out = static_cast<uInt>(capacity);
+        return deflate(&z_, Z_FINISH) == Z_STREAM_END ? z_.total_out : 0;
     }
 
 private:
@@ -81,93 +83,81 @@ private:
     bool ok_ = false;
 };
 
+Deflater& deflater_of(Coding c) {
+    thread_local Deflater lz77(Coding::lz77), rle(Coding::rle), stored(Coding::stored);
+    return c == Coding::lz77 ? lz77 : c == Coding::rle ? rle : stored;
+}
+
+// The coding of a block of state data. Measured on the stresses of a loaded 1M-tet block: LZ77
+// (level 1) wrote the same size as Z_RLE (within 0.1 %) at a third of its speed, 40 MB/s against
+// 120 MB/s, because floating-point data hold hardly any repeated strings; what Huffman codes save
+// is given by the bytes' order-0 entropy (within 0.5 % of zlib's result), which a histogram gives
+// at 3 GB/s. A block whose entropy is above 90 % of its size (noisy mantissas) is stored instead:
+// at most 10 % larger, ten times faster. Runs of zeros and other skewed data go to Z_RLE.
+Coding coding_of(const char* in, std::size_t n) {
+    const auto* p = reinterpret_cast<const unsigned char*>(in);
+    std::uint32_t h[4][256] = {};  // four histograms: independent increments
+    std::size_t i = 0;
+    for (; i + 4 <= n; i += 4) {
+        ++h[0][p[i]];
+        ++h[1][p[i + 1]];
+        ++h[2][p[i + 2]];
+        ++h[3][p[i + 3]];
+    }
+    for (; i < n; ++i) ++h[0][p[i]];
+    double bits = 0;
+    for (std::size_t c = 0; c < 256; ++c) {
+        const double k = double(h[0][c]) + double(h[1][c]) + double(h[2][c]) + double(h[3][c]);
+        if (k > 0) bits -= k * std::log2(k / static_cast<double>(n));
+    }
+    return bits / 8 > 0.9 * static_cast<double>(n) ? Coding::stored : Coding::rle;
+}
+
+const std::size_t k_block_capacity = compressBound(k_block_bytes);  // room for one compressed block
+
 // VTK's compressed layout (header_type UInt64): [n_blocks, block size, size of the last partial
 // block (0 if full), compressed size of each block], then the compressed blocks.
-std::string compress_vtk(const std::string& raw) {
+void append_vtk_header(std::string& out, std::size_t raw_bytes, std::span<const std::size_t> sizes) {
+    append_raw<std::uint64_t>(out, sizes.size());
+    append_raw<std::uint64_t>(out, k_block_bytes);
+    append_raw<std::uint64_t>(out, raw_bytes % k_block_bytes);
+    for (std::size_t n : sizes) append_raw<std::uint64_t>(out, n);
+}
+
+// A whole array in VTK's compressed layout (the static arrays, once per run).
+std::string compress_vtk(const std::string& raw, Coding coding) {
     const std::size_t n_blocks = (raw.size() + k_block_bytes - 1) / k_block_bytes;
     std::vector<std::string> blocks(n_blocks);
+    std::vector<std::size_t> sizes(n_blocks);
     bool ok = true;
 #pragma omp parallel for schedule(dynamic) reduction(&& : ok) if (n_blocks > 1)
     for (std::size_t b = 0; b < n_blocks; ++b) {
-        thread_local Deflater deflater;
         const std::size_t first = b * k_block_bytes;
-        ok = deflater.compress(raw.data() + first, std::min(k_block_bytes, raw.size() - first), blocks[b]) && ok;
+        blocks[b].resize(k_block_capacity);
+        sizes[b] = deflater_of(coding).compress(raw.data() + first, std::min(k_block_bytes, raw.size() - first),
+                                                  blocks[b].data(), blocks[b].size());
+        ok = sizes[b] > 0 && ok;
     }
     if (!ok) throw std::runtime_error("zlib compression failed");
     std::string out;
-    append_raw<std::uint64_t>(out, n_blocks);
-    append_raw<std::uint64_t>(out, k_block_bytes);
-    append_raw<std::uint64_t>(out, raw.size() % k_block_bytes);
-    for (const auto& b : blocks) append_raw<std::uint64_t>(out, b.size());
-    for (const auto& b : blocks) out += b;
+    append_vtk_header(out, raw.size(), sizes);
+    for (std::size_t b = 0; b < n_blocks; ++b) out.append(blocks[b].data(), sizes[b]);
     return out;
 }
 
-Array point_vector(const std::string& name, std::size_t n, auto&& value) {
-    Array a{"PointData", name, "Float64", 3, {}, {}};
-    a.raw.reserve(3 * n * sizeof(double));
-    for (std::size_t k = 0; k < 3 * n; ++k) append_raw<double>(a.raw, value(k));
-    return a;
-}
+// Arrays that do not change during a run (ids and topology), compressed.
+struct StaticArrays {
+    std::string node_id, part_id, element_id, connectivity, offsets, types;
+};
 
-// Cell arrays, element by element in block order.
-std::vector<Array> cell_arrays(const Model& m, const State& s) {
-    Array vm{"CellData", "von_mises", "Float64", 1, {}, {}}, p{"CellData", "pressure", "Float64", 1, {}, {}};
-    Array stress{"CellData", "stress", "Float64", 6, {}, {}};
-    Array force{"CellData", "axial_force", "Float64", 1, {}, {}}, axial{"CellData", "axial_stress", "Float64", 1, {}, {}};
-    Array act{"CellData", "activation", "Float64", 1, {}, {}}, stretch{"CellData", "fibre_stretch", "Float64", 1, {}, {}};
-    Array fibre{"CellData", "fibre_force", "Float64", 1, {}, {}};
-    for (std::size_t b = 0; b < m.blocks.size(); ++b) {
-        const ElementBlock& blk = m.blocks[b];
-        const BlockState& bs = s.blocks[b];
-        const bool truss = blk.type == ElementType::truss;
-        const real_t area = truss ? m.sections[us(m.parts[us(blk.part)].section)].area : 0;
-        const bool muscle = truss && bs.muscle.size() == k_muscle_fields * us(blk.n_elements);
-        for (std::size_t e = 0; e < us(blk.n_elements); ++e) {
-            real_t t[6] = {0, 0, 0, 0, 0, 0}, f = 0, sa = 0;
-            if (truss) {
-                f = bs.stress[e];
-                sa = area > 0 ? f / area : 0;
-                const real_t* x1 = &s.x[3 * us(blk.nodes[2 * e])];
-                const real_t* x2 = &s.x[3 * us(blk.nodes[2 * e + 1])];
-                const real_t d[3] = {x2[0] - x1[0], x2[1] - x1[1], x2[2] - x1[2]};
-                const real_t len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-                if (len > 0) {
-                    const real_t n[3] = {d[0] / len, d[1] / len, d[2] / len};
-                    const real_t nn[6] = {n[0] * n[0], n[1] * n[1], n[2] * n[2], n[0] * n[1], n[1] * n[2], n[2] * n[0]};
-                    for (int j = 0; j < 6; ++j) t[j] = sa * nn[j];
-                }
-            } else {
-                std::copy_n(&bs.stress[6 * e], 6, t);
-            }
-            append_raw<double>(vm.raw, von_mises_of(t));
-            append_raw<double>(p.raw, pressure_of(t));
-            for (real_t c : t) append_raw<double>(stress.raw, c);
-            append_raw<double>(force.raw, f);
-            append_raw<double>(axial.raw, sa);
-            // *MAT_156: activation, fibre stretch L / L0 and total force (0 for other elements).
-            const real_t* mu = muscle ? &bs.muscle[k_muscle_fields * e] : nullptr;
-            append_raw<double>(act.raw, mu ? mu[1] : 0.0);
-            append_raw<double>(stretch.raw, mu && bs.reference[e] > 0 ? mu[0] / bs.reference[e] : 0.0);
-            append_raw<double>(fibre.raw, mu ? mu[7] : 0.0);
-        }
-    }
-    return {std::move(vm),    std::move(p),   std::move(stress),  std::move(force),
-            std::move(axial), std::move(act), std::move(stretch), std::move(fibre)};
-}
-
-// Arrays that do not change during a run: ids and topology.
-std::vector<Array> static_arrays(const Model& m) {
-    Array ids{"PointData", "node_id", "Int64", 1, {}, {}};
-    for (id_t id : m.node_ids) append_raw<std::int64_t>(ids.raw, id);
-    Array part{"CellData", "part_id", "Int64", 1, {}, {}}, eid{"CellData", "element_id", "Int64", 1, {}, {}};
+StaticArrays static_arrays(const Model& m) {
+    std::string ids, part, eid, conn, offsets, types;
+    for (id_t id : m.node_ids) append_raw<std::int64_t>(ids, id);
     for (const ElementBlock& blk : m.blocks)
         for (index_t e = 0; e < blk.n_elements; ++e) {
-            append_raw<std::int64_t>(part.raw, part_id_of(m, blk));
-            append_raw<std::int64_t>(eid.raw, blk.element_ids[us(e)]);
+            append_raw<std::int64_t>(part, part_id_of(m, blk));
+            append_raw<std::int64_t>(eid, blk.element_ids[us(e)]);
         }
-    Array conn{"Cells", "connectivity", "Int64", 1, {}, {}}, offsets{"Cells", "offsets", "Int64", 1, {}, {}};
-    Array types{"Cells", "types", "UInt8", 1, {}, {}};
     std::int64_t end = 0;
     for (const ElementBlock& blk : m.blocks) {
         if (blk.type == ElementType::hex8) {
@@ -175,29 +165,44 @@ std::vector<Array> static_arrays(const Model& m) {
                 index_t cell[8];
                 int count = 0;
                 const int type = hex_cell(&blk.nodes[8 * us(e)], cell, count);
-                for (int k = 0; k < count; ++k) append_raw<std::int64_t>(conn.raw, cell[k]);
+                for (int k = 0; k < count; ++k) append_raw<std::int64_t>(conn, cell[k]);
                 end += count;
-                append_raw<std::int64_t>(offsets.raw, end);
-                append_raw<std::uint8_t>(types.raw, static_cast<std::uint8_t>(type));
+                append_raw<std::int64_t>(offsets, end);
+                append_raw<std::uint8_t>(types, static_cast<std::uint8_t>(type));
             }
             continue;
         }
         const auto type = static_cast<std::uint8_t>(blk.type == ElementType::truss ? k_vtk_line : k_vtk_tetra);
-        for (index_t n : blk.nodes) append_raw<std::int64_t>(conn.raw, n);
+        for (index_t n : blk.nodes) append_raw<std::int64_t>(conn, n);
         for (index_t e = 0; e < blk.n_elements; ++e) {
             end += blk.nodes_per_element;
-            append_raw<std::int64_t>(offsets.raw, end);
-            append_raw<std::uint8_t>(types.raw, type);
+            append_raw<std::int64_t>(offsets, end);
+            append_raw<std::uint8_t>(types, type);
         }
     }
-    std::vector<Array> out;
-    for (Array* a : {&ids, &part, &eid, &conn, &offsets, &types}) {
-        a->compressed = compress_vtk(a->raw);
-        a->raw.clear();
-        out.push_back(std::move(*a));
-    }
-    return out;
+    const Coding lz = Coding::lz77;
+    return {compress_vtk(ids, lz),  compress_vtk(part, lz),    compress_vtk(eid, lz),
+            compress_vtk(conn, lz), compress_vtk(offsets, lz), compress_vtk(types, lz)};
 }
+
+bool is_muscle_block(const Model& m, const ElementBlock& blk) {
+    if (blk.type != ElementType::truss) return false;
+    const index_t mat = m.parts[us(blk.part)].material;
+    return mat != k_no_index && std::holds_alternative<MuscleMaterial>(m.materials[us(mat)].law);
+}
+
+// One DataArray of the file: a static one (its compressed bytes) or a state array (raw bytes,
+// set for each state, cut into blocks).
+struct ArraySpec {
+    const char* parent;  // "FieldData", "PointData", "CellData", "Points", "Cells"
+    const char* name;
+    const char* type;    // VTK type name
+    int components = 1;
+    const std::string* compressed = nullptr;  // static array
+    std::size_t bytes = 0;                    // state array: uncompressed size
+    std::size_t first_block = 0, n_blocks = 0;
+    const char* raw = nullptr;                // state array: its bytes in this state
+};
 
 std::string xml_escape(const std::string& s) {
     std::string out;
@@ -215,65 +220,255 @@ std::string xml_escape(const std::string& s) {
 
 }  // namespace
 
-VtuEncoder::VtuEncoder(const Model& m) : model_(m) {
-    for (Array& a : static_arrays(m)) {
-        StaticArray sa{a.xml_parent, a.name, a.type, a.components, std::move(a.compressed)};
-        static_.push_back(std::move(sa));
+// The arrays of a state in file order, with the buffers kept from state to state.
+struct VtuEncoder::Layout {
+    const Model& m;
+    StaticArrays fixed;
+    bool trusses = false, muscles = false;  // the model has trusses / *MAT_156 trusses
+    std::vector<ArraySpec> arrays;
+    std::vector<double> f64;           // TimeValue (1), displacement, velocity, contact_force (n_nodes x 3 each)
+    std::vector<float> f32;            // cell arrays (n_elements x components each), in file order
+    std::vector<std::size_t> block_array, block_first;  // (n_blocks) array and first byte of each block
+    std::vector<std::size_t> block_size;                // (n_blocks) compressed size in this state
+    std::vector<char> staging;         // (n_blocks x k_block_capacity) compressed blocks
+    std::string xml, meta;             // XML head; VTK headers of the state arrays
+    std::vector<std::size_t> meta_at;  // (n_arrays) where an array's VTK header starts in meta
+    std::vector<std::string_view> pieces;
+
+    explicit Layout(const Model& model);
+    void add_state_array(const char* parent, const char* name, const char* type, int components,
+                         std::size_t bytes);
+    void fill(const State& s);
+    void fill_cells(const State& s);
+    void compress();
+    void assemble();
+};
+
+VtuEncoder::Layout::Layout(const Model& model) : m(model), fixed(static_arrays(model)) {
+    for (const ElementBlock& blk : m.blocks) {
+        trusses = trusses || blk.type == ElementType::truss;
+        muscles = muscles || is_muscle_block(m, blk);
+    }
+    const std::size_t n3 = 3 * us(m.n_nodes()), ne = us(m.n_elements());
+    // In file order: field data, point data, cell data, points, cells.
+    add_state_array("FieldData", "TimeValue", "Float64", 1, sizeof(double));
+    arrays.push_back({"PointData", "node_id", "Int64", 1, &fixed.node_id});
+    for (const char* name : {"displacement", "velocity", "acceleration", "contact_force"})
+        add_state_array("PointData", name, "Float64", 3, n3 * sizeof(double));
+    arrays.push_back({"CellData", "part_id", "Int64", 1, &fixed.part_id});
+    arrays.push_back({"CellData", "element_id", "Int64", 1, &fixed.element_id});
+    add_state_array("CellData", "von_mises", "Float32", 1, ne * sizeof(float));
+    add_state_array("CellData", "pressure", "Float32", 1, ne * sizeof(float));
+    add_state_array("CellData", "stress", "Float32", 6, 6 * ne * sizeof(float));
+    if (trusses)
+        for (const char* name : {"axial_force", "axial_stress"}) add_state_array("CellData", name, "Float32", 1, ne * sizeof(float));
+    if (muscles)
+        for (const char* name : {"activation", "fibre_stretch", "fibre_force"})
+            add_state_array("CellData", name, "Float32", 1, ne * sizeof(float));
+    add_state_array("Points", "points", "Float64", 3, n3 * sizeof(double));
+    arrays.push_back({"Cells", "connectivity", "Int64", 1, &fixed.connectivity});
+    arrays.push_back({"Cells", "offsets", "Int64", 1, &fixed.offsets});
+    arrays.push_back({"Cells", "types", "UInt8", 1, &fixed.types});
+    f64.assign(1 + 3 * n3, 0.0);
+    f32.assign((8 + (trusses ? 2 : 0) + (muscles ? 3 : 0)) * ne, 0.0f);
+    block_size.assign(block_array.size(), 0);
+    staging.resize(block_array.size() * k_block_capacity);
+    meta_at.assign(arrays.size(), 0);
+}
+
+void VtuEncoder::Layout::add_state_array(const char* parent, const char* name, const char* type, int components,
+                                         std::size_t bytes) {
+    ArraySpec a{parent, name, type, components};
+    a.bytes = bytes;
+    a.first_block = block_array.size();
+    a.n_blocks = (bytes + k_block_bytes - 1) / k_block_bytes;
+    for (std::size_t b = 0; b < a.n_blocks; ++b) {
+        block_array.push_back(arrays.size());
+        block_first.push_back(b * k_block_bytes);
+    }
+    arrays.push_back(a);
+}
+
+// The raw bytes of the state arrays: point data in f64 (acceleration and points straight from
+// the State), cell data in f32.
+void VtuEncoder::Layout::fill(const State& s) {
+    const std::size_t n3 = 3 * us(m.n_nodes());
+    f64[0] = s.time;
+    double* disp = f64.data() + 1;
+    double* vel = disp + n3;
+    double* fc = vel + n3;
+    const bool contact = s.f_contact.size() == n3;
+    const auto n3p = static_cast<std::ptrdiff_t>(n3);
+#pragma omp parallel for schedule(static) if (n3p > k_parallel_elements)
+    for (std::ptrdiff_t i = 0; i < n3p; ++i) {
+        const auto k = static_cast<std::size_t>(i);
+        disp[k] = s.x[k] - m.x0[k];
+        vel[k] = velocity_at_time(s, k);
+        fc[k] = contact ? s.f_contact[k] : 0.0;
+    }
+    fill_cells(s);
+    // Raw bytes of each state array, in the order the constructor added them.
+    const char* f64_at = reinterpret_cast<const char*>(f64.data());
+    const char* f32_at = reinterpret_cast<const char*>(f32.data());
+    for (ArraySpec& a : arrays) {
+        if (a.compressed) continue;
+        const std::string_view name = a.name;
+        if (name == "acceleration") {
+            a.raw = reinterpret_cast<const char*>(s.a.data());
+        } else if (name == "points") {
+            a.raw = reinterpret_cast<const char*>(s.x.data());
+        } else if (a.parent == std::string_view("CellData")) {
+            a.raw = f32_at;
+            f32_at += a.bytes;
+        } else {
+            a.raw = f64_at;
+            f64_at += a.bytes;
+        }
     }
 }
 
-VtuEncoder::~VtuEncoder() = default;
+// Cell arrays in f32, element by element in block order (computed in double, then rounded).
+void VtuEncoder::Layout::fill_cells(const State& s) {
+    const std::size_t ne = us(m.n_elements());
+    float* vm = f32.data();
+    float* p = vm + ne;
+    float* stress = p + ne;
+    float* force = stress + 6 * ne;
+    float* axial = force + ne;
+    float* act = trusses ? axial + ne : force;
+    float* stretch = act + ne;
+    float* fibre = stretch + ne;
+    std::size_t first = 0;
+    for (std::size_t b = 0; b < m.blocks.size(); ++b) {
+        const ElementBlock& blk = m.blocks[b];
+        const BlockState& bs = s.blocks[b];
+        const bool truss = blk.type == ElementType::truss;
+        const real_t area = truss ? m.sections[us(m.parts[us(blk.part)].section)].area : 0;
+        const bool muscle = truss && bs.muscle.size() == k_muscle_fields * us(blk.n_elements);
+        const std::ptrdiff_t n = blk.n_elements;
+#pragma omp parallel for schedule(static) if (n > k_parallel_elements)
+        for (std::ptrdiff_t ie = 0; ie < n; ++ie) {
+            const auto e = static_cast<std::size_t>(ie);
+            const std::size_t i = first + e;
+            real_t t[6] = {0, 0, 0, 0, 0, 0}, f = 0, sa = 0;
+            if (truss) {
+                f = bs.stress[e];
+                sa = area > 0 ? f / area : 0;
+                const real_t* x1 = &s.x[3 * us(blk.nodes[2 * e])];
+                const real_t* x2 = &s.x[3 * us(blk.nodes[2 * e + 1])];
+                const real_t d[3] = {x2[0] - x1[0], x2[1] - x1[1], x2[2] - x1[2]};
+                const real_t len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+                if (len > 0) {
+                    const real_t u[3] = {d[0] / len, d[1] / len, d[2] / len};
+                    const real_t nn[6] = {u[0] * u[0], u[1] * u[1], u[2] * u[2], u[0] * u[1], u[1] * u[2], u[2] * u[0]};
+                    for (int j = 0; j < 6; ++j) t[j] = sa * nn[j];
+                }
+            } else {
+                std::copy_n(&bs.stress[6 * e], 6, t);
+            }
+            vm[i] = static_cast<float>(von_mises_of(t));
+            p[i] = static_cast<float>(pressure_of(t));
+            for (std::size_t j = 0; j < 6; ++j) stress[6 * i + j] = static_cast<float>(t[j]);
+            if (trusses) {
+                force[i] = static_cast<float>(f);
+                axial[i] = static_cast<float>(sa);
+            }
+            if (muscles) {
+                // *MAT_156: activation, fibre stretch L / L0 and total force (0 for other elements).
+                const real_t* mu = muscle ? &bs.muscle[k_muscle_fields * e] : nullptr;
+                act[i] = mu ? static_cast<float>(mu[1]) : 0.0f;
+                stretch[i] = mu && bs.reference[e] > 0 ? static_cast<float>(mu[0] / bs.reference[e]) : 0.0f;
+                fibre[i] = mu ? static_cast<float>(mu[7]) : 0.0f;
+            }
+        }
+        first += us(blk.n_elements);
+    }
+}
 
-std::string VtuEncoder::encode(const State& s) const {
-    const Model& m = model_;
-    const std::size_t n = us(m.n_nodes());
-    const auto cached = [this](std::size_t i) {
-        const StaticArray& a = static_[i];
-        return Array{a.xml_parent, a.name, a.type, a.components, {}, a.compressed};
-    };
-    // In file order: field data, point data, cell data, points, cells.
-    std::vector<Array> arrays;
-    Array time{"FieldData", "TimeValue", "Float64", 1, {}, {}};
-    append_raw<double>(time.raw, s.time);
-    arrays.push_back(std::move(time));
-    arrays.push_back(cached(0));
-    arrays.push_back(point_vector("displacement", n, [&](std::size_t k) { return s.x[k] - m.x0[k]; }));
-    arrays.push_back(point_vector("velocity", n, [&](std::size_t k) { return velocity_at_time(s, k); }));
-    arrays.push_back(point_vector("acceleration", n, [&](std::size_t k) { return s.a[k]; }));
-    arrays.push_back(point_vector("contact_force", n,
-                                  [&](std::size_t k) { return k < s.f_contact.size() ? s.f_contact[k] : 0.0; }));
-    arrays.push_back(cached(1));
-    arrays.push_back(cached(2));
-    for (Array& a : cell_arrays(m, s)) arrays.push_back(std::move(a));
-    Array points{"Points", "points", "Float64", 3, {}, {}};
-    points.raw.assign(reinterpret_cast<const char*>(s.x.data()), s.x.size() * sizeof(double));
-    arrays.push_back(std::move(points));
-    for (std::size_t i = 3; i < static_.size(); ++i) arrays.push_back(cached(i));
+void VtuEncoder::Layout::compress() {
+    const auto n_blocks = static_cast<std::ptrdiff_t>(block_array.size());
+    bool ok = true;
+#pragma omp parallel for schedule(dynamic) reduction(&& : ok) if (n_blocks > 1)
+    for (std::ptrdiff_t ib = 0; ib < n_blocks; ++ib) {
+        const auto b = static_cast<std::size_t>(ib);
+        const ArraySpec& a = arrays[block_array[b]];
+        const std::size_t first = block_first[b];
+        const char* in = a.raw + first;
+        const std::size_t n = std::min(k_block_bytes, a.bytes - first);
+        block_size[b] = deflater_of(coding_of(in, n)).compress(in, n, &staging[b * k_block_capacity], k_block_capacity);
+        ok = block_size[b] > 0 && ok;
+    }
+    if (!ok) throw std::runtime_error("zlib compression failed");
+}
 
-    // Appended section and the XML that points into it, in array order.
-    std::string appended;
-    std::string xml_of[5];  // per parent
-    const char* parents[5] = {"FieldData", "PointData", "CellData", "Points", "Cells"};
-    for (const Array& a : arrays) {
-        const std::size_t offset = appended.size();
-        appended += a.compressed.empty() ? compress_vtk(a.raw) : a.compressed;
-        const std::size_t pi = us(static_cast<index_t>(std::find(parents, parents + 5, a.xml_parent) - parents));
+// The XML head (DataArray offsets into the appended section), then the arrays' bytes.
+void VtuEncoder::Layout::assemble() {
+    static constexpr const char* parents[5] = {"FieldData", "PointData", "CellData", "Points", "Cells"};
+    std::string xml_of[5];
+    meta.clear();
+    std::size_t offset = 0;
+    for (std::size_t i = 0; i < arrays.size(); ++i) {
+        const ArraySpec& a = arrays[i];
+        std::size_t size = 0;
+        if (a.compressed) {
+            size = a.compressed->size();
+        } else {
+            meta_at[i] = meta.size();
+            const std::span<const std::size_t> sizes(block_size.data() + a.first_block, a.n_blocks);
+            append_vtk_header(meta, a.bytes, sizes);
+            size = meta.size() - meta_at[i];
+            for (std::size_t n : sizes) size += n;
+        }
+        const auto pi = static_cast<std::size_t>(
+            std::find_if(parents, parents + 5, [&](const char* p) { return std::string_view(p) == a.parent; }) -
+            parents);
         std::string attrs = fmt::format("type=\"{}\" Name=\"{}\"", a.type, a.name);
         if (a.components > 1) attrs += fmt::format(" NumberOfComponents=\"{}\"", a.components);
-        if (a.xml_parent == "FieldData") attrs += " NumberOfTuples=\"1\"";
+        if (pi == 0) attrs += " NumberOfTuples=\"1\"";
         xml_of[pi] += fmt::format("        <DataArray {} format=\"appended\" offset=\"{}\"/>\n", attrs, offset);
+        offset += size;
     }
-    std::string out =
+    xml =
         "<?xml version=\"1.0\"?>\n"
         "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\" "
         "compressor=\"vtkZLibDataCompressor\">\n  <UnstructuredGrid>\n";
-    out += "    <FieldData>\n" + xml_of[0] + "    </FieldData>\n";
-    out += fmt::format("    <Piece NumberOfPoints=\"{}\" NumberOfCells=\"{}\">\n", n, m.n_elements());
-    for (std::size_t pi = 1; pi < 5; ++pi)
-        out += fmt::format("      <{0}>\n{1}      </{0}>\n", parents[pi], xml_of[pi]);
-    out += "    </Piece>\n  </UnstructuredGrid>\n  <AppendedData encoding=\"raw\">\n_";
-    out += appended;
-    out += "\n  </AppendedData>\n</VTKFile>\n";
+    xml += "    <FieldData>\n" + xml_of[0] + "    </FieldData>\n";
+    xml += fmt::format("    <Piece NumberOfPoints=\"{}\" NumberOfCells=\"{}\">\n", m.n_nodes(), m.n_elements());
+    for (std::size_t pi = 1; pi < 5; ++pi) xml += fmt::format("      <{0}>\n{1}      </{0}>\n", parents[pi], xml_of[pi]);
+    xml += "    </Piece>\n  </UnstructuredGrid>\n  <AppendedData encoding=\"raw\">\n_";
+    pieces.clear();
+    pieces.emplace_back(xml);
+    for (std::size_t i = 0; i < arrays.size(); ++i) {
+        const ArraySpec& a = arrays[i];
+        if (a.compressed) {
+            pieces.emplace_back(*a.compressed);
+            continue;
+        }
+        pieces.emplace_back(meta.data() + meta_at[i], 24 + 8 * a.n_blocks);
+        for (std::size_t b = a.first_block; b < a.first_block + a.n_blocks; ++b)
+            pieces.emplace_back(&staging[b * k_block_capacity], block_size[b]);
+    }
+    pieces.emplace_back("\n  </AppendedData>\n</VTKFile>\n");
+}
+
+VtuEncoder::VtuEncoder(const Model& m) : layout_(std::make_unique<Layout>(m)) {}
+
+VtuEncoder::~VtuEncoder() = default;
+
+std::span<const std::string_view> VtuEncoder::encode_pieces(const State& s) {
+    layout_->fill(s);
+    layout_->compress();
+    layout_->assemble();
+    return layout_->pieces;
+}
+
+std::string VtuEncoder::encode(const State& s) {
+    std::string out;
+    const auto pieces = encode_pieces(s);
+    std::size_t n = 0;
+    for (std::string_view p : pieces) n += p.size();
+    out.reserve(n);
+    for (std::string_view p : pieces) out += p;
     return out;
 }
 
@@ -291,7 +486,7 @@ std::string encode_pvd(const std::vector<std::pair<real_t, std::string>>& states
 void VtuSeries::write_state(const Model& m, const State& s) {
     const std::string name = fmt::format("states/state_{:05d}.vtu", states_.size());
     if (!encoder_) encoder_ = std::make_unique<VtuEncoder>(m);
-    write_file_atomically(dir_ + "/" + name, encoder_->encode(s));
+    write_file_atomically(dir_ + "/" + name, encoder_->encode_pieces(s));
     states_.emplace_back(s.time, name);
     write_file_atomically(dir_ + "/states.pvd", encode_pvd(states_));
 }

@@ -1,15 +1,19 @@
 // ParaView output: one VTK XML UnstructuredGrid file (.vtu, binary appended, zlib-compressed)
 // per state in DIR/states/, indexed with their times by DIR/states.pvd, so ParaView opens the
-// run as an animation. Point data: node_id (the deck's), displacement, velocity (at the state's
-// time, as nodout), acceleration. Cell data: part_id, element_id, von_mises, pressure, stress
-// (6 components xx yy zz xy yz zx, global frame: ParaView's symmetric-tensor order), axial_force
-// and axial_stress (trusses; 0 for solids), activation, fibre_stretch (L / L0) and fibre_force
-// (*MAT_156 trusses; 0 elsewhere). A truss's stress tensor is its axial stress along its
-// current direction, s n (x) n. Trusses are VTK_LINE (3), 4-node tets VTK_TETRA (10).
+// run as an animation. Point data (Float64, the values nodout reports): node_id (the deck's),
+// displacement, velocity (at the state's time, as nodout), acceleration, contact_force. Cell data
+// (Float32, as LS-DYNA's d3plot): part_id and element_id (Int64), von_mises, pressure, stress
+// (6 components xx yy zz xy yz zx, global frame: ParaView's symmetric-tensor order); models with
+// trusses add axial_force and axial_stress (0 for solids), models with *MAT_156 trusses activation,
+// fibre_stretch (L / L0) and fibre_force (0 elsewhere). A truss's stress tensor is its axial
+// stress along its current direction, s n (x) n. Points (Float64) are the current coordinates.
+// Trusses are VTK_LINE (3), 4-node tets VTK_TETRA (10), hexahedra, wedges and pyramids 12, 13, 14.
 #pragma once
 
 #include <memory>
+#include <span>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -17,23 +21,28 @@
 
 namespace myodyn::output {
 
-// Encodes states of one model as whole .vtu files: zlib level 1, blocks compressed in parallel
-// (OpenMP); the arrays that never change (ids, connectivity, offsets, types) are compressed once.
+// Encodes states of one model as whole .vtu files. The arrays that never change (ids,
+// connectivity, offsets, types) are compressed once (zlib level 1); the state arrays are cut into
+// 256 kB blocks, each a zlib stream: Z_RLE (runs, then Huffman codes of the bytes) when the
+// block's byte entropy promises a saving of 10 % or more, else stored (noisy floating-point
+// mantissas, where deflate would save a few percent at ten times the cost). Blocks are compressed
+// in parallel (OpenMP), each decided by its own bytes, so the file is the same at any number of
+// threads. Buffers are kept from state to state.
 class VtuEncoder {
 public:
     explicit VtuEncoder(const Model& model);
     ~VtuEncoder();
-    std::string encode(const State& state) const;
+    VtuEncoder(const VtuEncoder&) = delete;
+    VtuEncoder& operator=(const VtuEncoder&) = delete;
+
+    // The file of one state as consecutive pieces, valid until the next call.
+    std::span<const std::string_view> encode_pieces(const State& state);
+    // The same file in one string.
+    std::string encode(const State& state);
 
 private:
-    struct StaticArray {
-        std::string xml_parent, name;
-        const char* type;
-        int components;
-        std::string compressed;
-    };
-    const Model& model_;
-    std::vector<StaticArray> static_;  // node_id, part_id, element_id, connectivity, offsets, types
+    struct Layout;
+    std::unique_ptr<Layout> layout_;
 };
 
 // One state as a whole .vtu file (a VtuEncoder used once).

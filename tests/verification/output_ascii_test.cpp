@@ -267,7 +267,7 @@ TEST_F(OutputAsciiWalls, RcforcEqualsRcforcCsv) {
     // "  slave %11d time%12.5E  x %12.5E  y %12.5E  z %12.5E mass %12.5E", then the master line:
     // side in columns 3-8, interface id in 9-19, " time" in 20-24, then key/value pairs.
     const auto csv = csv_fields(dir_ + "/rcforc.csv");
-    std::size_t k = 0;
+    std::size_t k = 0, touched = 0;
     for (const std::string& l : read_lines(dir_ + "/rcforc")) {
         if (l.rfind("  slave ", 0) != 0 && l.rfind("  master", 0) != 0) continue;
         ASSERT_LT(k, csv.size());
@@ -284,11 +284,20 @@ TEST_F(OutputAsciiWalls, RcforcEqualsRcforcCsv) {
             ASSERT_NE(at, std::string::npos) << l;
             expect_printed(std::stod(l.substr(at + 4, 12)), std::stod(row[3 + static_cast<std::size_t>(j)]), 6, keys[j]);
         }
-        EXPECT_NE(l.find(" mass "), std::string::npos);
+        // The mass of the side's nodes in contact: positive while the side carries a force, 0 when not.
+        const std::size_t at = l.find(" mass ");
+        ASSERT_NE(at, std::string::npos) << l;
+        const double mass = std::stod(l.substr(at + 6, 12));
+        bool loaded = false;
+        for (std::size_t j = 0; j < 3; ++j) loaded = loaded || std::stod(row[3 + j]) != 0;
+        if (loaded) EXPECT_GT(mass, 0.0) << l;
+        else EXPECT_EQ(mass, 0.0) << l;
+        touched += loaded;
         EXPECT_EQ(l.size(), 2u + 6 + 11 + 5 + 12 + 3 * (4 + 12) + 6 + 12) << l;
     }
     EXPECT_EQ(k, csv.size());
     EXPECT_GT(k, 10u);
+    EXPECT_GT(touched, 0u) << "the contact never carried a force";
 }
 
 TEST_F(OutputAsciiWalls, RwforcEqualsRwforcCsv) {

@@ -1,7 +1,8 @@
 // ParaView output read back by an independent reader: python3-meshio (run through popen) reads
 // every state the states.pvd index lists; point and cell counts, cell types and field names are
 // checked, and the displacement, velocity and acceleration of the history nodes equal nodout.csv,
-// the stresses of the history elements elout.csv, at every state. A state is also rendered with
+// the stresses of the history elements elout.csv rounded to float (cell data are Float32), at
+// every state. A state is also rendered with
 // ParaView's pvbatch when it is installed (skipped otherwise).
 #include <cmath>
 #include <cstdio>
@@ -49,6 +50,9 @@ for ds in ET.parse(pvd).getroot().iter('DataSet'):
                 'point': {k: v.tolist() for k, v in m.point_data.items() if k != 'node_id'}, 'cell': cell})
 print(json.dumps(out))
 )";
+
+// Cell data are Float32 (as d3plot): elout.csv's double rounded to float, exactly.
+double as_float(double v) { return static_cast<double>(static_cast<float>(v)); }
 
 bool meshio_available() {
     int status = -1;
@@ -106,16 +110,16 @@ TEST(OutputVtu, MeshioReadsEveryStateAndAgreesWithNodout) {
             const long id = static_cast<long>(row[1]);
             for (std::size_t e = 0; e < tet_ids.size(); ++e)
                 if (tet_ids[e].get<long>() == id) {
-                    EXPECT_EQ(st["cell"]["stress"][0][e][0].get<double>(), row[elout.column("sxx")]);
-                    EXPECT_EQ(st["cell"]["stress"][0][e][5].get<double>(), row[elout.column("szx")]);
-                    EXPECT_EQ(st["cell"]["von_mises"][0][e].get<double>(), row[elout.column("von_mises")]);
-                    EXPECT_EQ(st["cell"]["pressure"][0][e].get<double>(), row[elout.column("pressure")]);
+                    EXPECT_EQ(st["cell"]["stress"][0][e][0].get<double>(), as_float(row[elout.column("sxx")]));
+                    EXPECT_EQ(st["cell"]["stress"][0][e][5].get<double>(), as_float(row[elout.column("szx")]));
+                    EXPECT_EQ(st["cell"]["von_mises"][0][e].get<double>(), as_float(row[elout.column("von_mises")]));
+                    EXPECT_EQ(st["cell"]["pressure"][0][e].get<double>(), as_float(row[elout.column("pressure")]));
                     EXPECT_EQ(st["cell"]["part_id"][0][e].get<long>(), 1);
                     ++elements_checked;
                 }
             for (std::size_t e = 0; e < line_ids.size(); ++e)
                 if (line_ids[e].get<long>() == id) {
-                    EXPECT_EQ(st["cell"]["axial_force"][1][e].get<double>(), row[elout.column("axial_force")]);
+                    EXPECT_EQ(st["cell"]["axial_force"][1][e].get<double>(), as_float(row[elout.column("axial_force")]));
                     EXPECT_EQ(st["cell"]["part_id"][1][e].get<long>(), 2);
                     ++elements_checked;
                 }
