@@ -113,6 +113,7 @@ void initialise_rigid_wall_state(std::span<const RigidWall> walls, RigidWallStat
     st = RigidWallState{};
     st.constraint_force.assign(walls.size(), {});
     st.penalty_force.assign(walls.size(), {});
+    st.wall_energy.assign(walls.size(), 0.0);
     for (const RigidWall& w : walls) {
         st.tangential.emplace_back(3 * w.penalty_nodes.size(), 0.0);
         st.penalty_prev.emplace_back(3 * w.penalty_nodes.size(), 0.0);
@@ -145,10 +146,13 @@ void apply_rigid_walls(std::span<const RigidWall> walls, RigidWallState& st, Rig
         }
         // Ordered sums: thread-count independent.
         std::array<real_t, 3> impulse{};
+        real_t removed = 0;
         for (index_t k = 0; k < n; ++k) {
             for (std::size_t j = 0; j < 3; ++j) impulse[j] += out[4 * us(k) + j];
-            st.energy += out[4 * us(k) + 3];
+            removed += out[4 * us(k) + 3];
         }
+        st.energy += removed;
+        st.wall_energy[iw] += removed;
         for (std::size_t j = 0; j < 3; ++j) st.constraint_force[iw][j] = dt_mid > 0 ? impulse[j] / dt_mid : 0;
     }
 }
@@ -195,6 +199,7 @@ void compute_rigid_wall_penalty(std::span<const RigidWall> walls, RigidWallState
             }
         }
         st.energy -= work;
+        st.wall_energy[iw] -= work;
     }
 }
 

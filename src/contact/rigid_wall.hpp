@@ -60,6 +60,7 @@ struct RigidWallState {
     std::vector<std::vector<real_t>> tangential;          // per wall: (n_penalty_nodes x 3) friction history
     std::vector<std::vector<real_t>> penalty_prev;        // per wall: (n_penalty_nodes x 3) force at n
     real_t energy = 0;  // kinetic energy removed by the constraint + work absorbed by penalty walls
+    std::vector<real_t> wall_energy;  // (n_walls) the same per wall; energy is their sum
 };
 
 struct RigidWallWorkspace {

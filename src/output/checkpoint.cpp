@@ -94,6 +94,7 @@ void put_mechanics(ByteWriter& w, const State& s) {
     put_nested(w, rw.tangential);
     put_nested(w, rw.penalty_prev);
     w.put(rw.energy);
+    w.put_vector(rw.wall_energy);
     w.put_vector(s.f_contact);
 }
 
@@ -132,6 +133,7 @@ void get_mechanics(ByteReader& r, State& s) {
     rw.tangential = get_nested(r);
     rw.penalty_prev = get_nested(r);
     rw.energy = r.get<real_t>();
+    rw.wall_energy = r.get_vector<real_t>();
     s.f_contact = r.get_vector<real_t>();
 }
 

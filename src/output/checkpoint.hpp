@@ -22,7 +22,7 @@
 
 namespace myodyn::output {
 
-inline constexpr std::uint32_t k_checkpoint_format = 3;  // 3: State::function_locals
+inline constexpr std::uint32_t k_checkpoint_format = 4;  // 3: State::function_locals; 4: per-wall energies
 
 // The number of fields of each State struct that the format serialises. The checkpoint test
 // counts the fields of the structs themselves and fails when one gains a field: serialise the
@@ -37,7 +37,7 @@ inline constexpr std::size_t k_rigid_state_fields = 2;         // rigid::RigidSt
 inline constexpr std::size_t k_rigid_body_state_fields = 7;    // rigid::RigidBodyState
 inline constexpr std::size_t k_contact_state_fields = 8;       // contact::ContactState
 inline constexpr std::size_t k_contact_resultant_fields = 2;   // contact::ContactResultant
-inline constexpr std::size_t k_wall_state_fields = 5;          // contact::RigidWallState
+inline constexpr std::size_t k_wall_state_fields = 6;          // contact::RigidWallState
 
 // A checkpoint that cannot be used with this deck or this myodyn (the CLI exits with code 2).
 class CheckpointError : public std::runtime_error {

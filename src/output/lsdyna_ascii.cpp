@@ -64,10 +64,11 @@ protected:
         b += glstat_line("internal energy", val(en.internal));
         // Energies::contact = penalty contact + rigid walls (glstat.csv's contact column); here
         // they are apart: the walls' energy on the stonewall line, the contact's on the sliding
-        // interface line, so that the lines still add up to the total. The walls keep one energy
-        // for all of them (RigidWallState::energy): with several walls it is one line without wall#.
-        if (!m.rigid_walls.empty())
-            b += glstat_line("stonewall energy", val(s.walls.energy) + (m.rigid_walls.size() == 1 ? " wall# 1" : ""));
+        // interface line, so that the lines still add up to the total: one line per wall, as
+        // LS-DYNA writes them (RigidWallState::wall_energy, numbered in deck order).
+        for (std::size_t iw = 0; iw < m.rigid_walls.size(); ++iw)
+            b += glstat_line("stonewall energy", val(iw < s.walls.wall_energy.size() ? s.walls.wall_energy[iw] : 0.0) +
+                                                     fmt::format(" wall#{:2d}", iw + 1));
         b += glstat_line("hourglass energy ", val(en.hourglass));
         b += glstat_line("system damping energy", val(en.damping));
         b += glstat_line("sliding interface energy", val(en.contact - s.walls.energy));

@@ -62,6 +62,28 @@ TEST(RigidWall, FallingMassStopsAndEnergyIsAccounted) {
     EXPECT_NEAR(rigid_wall_force(p.st, 0)[2], 2.0 * 9.81, 1e-9);
 }
 
+// Two walls: each keeps its own energy (glstat's one stonewall line per wall), and they add up
+// to the total. A second wall at z = 0 only under the second mass (finite in x) takes that mass's
+// landing; the first wall (infinite, z = -1) never sees the masses.
+TEST(RigidWall, EachWallKeepsItsOwnEnergy) {
+    Points p({0.3, 0.2, 0.5, 5.3, 0.2, 0.8}, {0, 0, 0, 0, 0, 0}, 0.0);
+    p.walls.clear();
+    RigidWall low = make_planar_wall(1, {0, 0, -1}, {0, 0, 0}, 0.0, 1.0);
+    RigidWall pad = make_planar_wall(2, {4, -1, 0}, {4, -1, 1}, 0.0, 1.0);
+    make_finite(pad, {5, -1, 0}, 2.0, 2.0);  // x in [4, 6], y in [-1, 1]: only the second mass
+    const std::vector<index_t> both{0, 1};
+    for (RigidWall* w : {&low, &pad}) assign_wall_nodes(*w, both, {}, {}, 0);
+    p.walls = {low, pad};
+    initialise_rigid_wall_state(p.walls, p.st);
+    prepare_rigid_wall_workspace(p.walls, p.ws);
+    ASSERT_EQ(p.st.wall_energy.size(), 2u);
+    const double dt = 1e-4;
+    for (int i = 0; i < 6000; ++i) p.step(dt);
+    EXPECT_NEAR(p.st.wall_energy[0] + p.st.wall_energy[1], p.st.energy, 1e-12 * p.st.energy);
+    EXPECT_NEAR(p.st.wall_energy[1], 2.0 * 9.81 * 0.8, 0.01 * 9.81);  // mass 2 from 0.8 onto the pad
+    EXPECT_NEAR(p.st.wall_energy[0], 2.0 * 9.81 * 1.5, 0.01 * 9.81);  // mass 1 from 0.5 to -1
+}
+
 TEST(RigidWall, CoulombFrictionStopDistance) {
     for (double mu : {0.3, 0.9}) {
         const double v0 = 2.0;
