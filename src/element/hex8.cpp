@@ -286,9 +286,19 @@ HexRangeResult hex8_hyperelastic_forces(const ElementBlock& block, const Law& la
     const real_t mu_v = material::viscous_damping_coefficient(law);  // *MAT_181 MU, else 0
     const real_t* x = in.x;
     const real_t* v = in.v;
+    // Hoisted out of the loop: the stores through real_t* below could alias them otherwise.
+    const index_t* nodes = block.nodes.data();
+    const real_t* reference = bs.reference.data();
+    real_t* stress = bs.stress.data();
+    real_t* bulk_q = bs.bulk_q.data();
+    real_t* history = bs.history.data();
+    const real_t density = law.density, shear = law.shear, bulk_q1 = in.bulk_q1, bulk_q2 = in.bulk_q2;
+    // Without viscous damping and with the stiffness form (or IHQ 1) the current-configuration
+    // stress multiplying G_k is q I: q G_k instead of a 3 x 3 product (the same numbers).
+    const bool diagonal_qc = !(mu_v > 0) && (stiffness || !orthogonal);
     for (index_t e = e0; e < e1; ++e) {
         const std::size_t ue = us(e);
-        const index_t* conn = &block.nodes[8 * ue];
+        const index_t* conn = nodes + 8 * ue;
         real_t* f = corner_force + 24 * ue;
         real_t p[8][3], vel[8][3];
         for (int a = 0; a < 8; ++a) {
@@ -300,16 +310,16 @@ HexRangeResult hex8_hyperelastic_forces(const ElementBlock& block, const Law& la
             }
         }
         // Reference terms: from the set-up cache or computed here (the same function either way).
-        real_t ref[k_hex_cache];
+        real_t ref_local[k_hex_cache];
+        const real_t* ref = ref_local;
         real_t vol0;
         if (cache != nullptr) {
-            const real_t* r0 = cache + k_hex_cache * ue;
-            for (std::size_t k = 0; k < k_hex_cache; ++k) ref[k] = r0[k];
-            vol0 = bs.reference[ue];
+            ref = cache + k_hex_cache * ue;
+            vol0 = reference[ue];
         } else {
             real_t X[8][3], c0[8][3], B0[8][3];
             gather_reference(arrays.x0, conn, X);
-            hex_reference_terms(X, ref);
+            hex_reference_terms(X, ref_local);
             hex_coefficients(X, c0);
             vol0 = hex_uniform_gradient(c0, B0);
         }
@@ -339,9 +349,9 @@ HexRangeResult hex8_hyperelastic_forces(const ElementBlock& block, const Law& la
             fail_element(r, std::isfinite(vol) ? Failure::negative_volume : Failure::not_finite, e, vol, f, elem_dt);
             continue;
         }
-        real_t* s = &bs.stress[6 * ue];
+        real_t* s = stress + 6 * ue;
         const real_t s_old[6] = {s[0], s[1], s[2], s[3], s[4], s[5]};
-        real_t* hist = hs > 0 ? &bs.history[hs * ue] : nullptr;
+        real_t* hist = hs > 0 ? history + hs * ue : nullptr;
         const material::PointResult pr = law.evaluate(F, dt, hist, hist, s);
         if (!pr.ok) {
             fail_element(r, Failure::not_finite, e, vol, f, elem_dt);
@@ -365,18 +375,18 @@ HexRangeResult hex8_hyperelastic_forces(const ElementBlock& block, const Law& la
         rate_increments(M, dt, dev, w_unused);
         const real_t tr_m = M[0][0] + M[1][1] + M[2][2];
 
-        const real_t rho = law.density * bs.reference[ue] / vol;
+        const real_t rho = density * reference[ue] / vol;
         const real_t cs = std::sqrt(std::max(pr.wave_modulus, 0.0) / rho);
         const real_t len = vol / hex_max_face_area(p);
         const real_t tr_rate = dt > 0 ? tr_m / vol_mid : 0.0;
-        const BulkViscosity bv = solid_bulk_viscosity(rho, cs, vol, len, tr_rate, in.bulk_q1, in.bulk_q2, mu_v);
+        const BulkViscosity bv = solid_bulk_viscosity(rho, cs, vol, len, tr_rate, bulk_q1, bulk_q2, mu_v);
         elem_dt[ue] = bv.dt;
         r.internal_work += trapezoid_work(s_old, s, dev);
         // Viscous damping sv = MU rho c L D with D = dev / (dt V(n+1/2)); dissipation sv : dev.
         real_t sv[6] = {0, 0, 0, 0, 0, 0};
         if (mu_v > 0 && dt > 0) r.damping_work += solid_viscous_stress(mu_v, rho, cs, len, dt * vol_mid, dev, sv);
-        r.damping_work += -0.5 * (bs.bulk_q[ue] + bv.q) * dt * tr_m;
-        bs.bulk_q[ue] = bv.q;
+        r.damping_work += -0.5 * (bulk_q[ue] + bv.q) * dt * tr_m;
+        bulk_q[ue] = bv.q;
 
         // T = sigma cof(F): T B0_a = V0 P b0_a, the exact derivative of V0 W(F) (P = J sigma F^-T).
         const real_t cof[3][3] = {{F[4] * F[8] - F[5] * F[7], F[5] * F[6] - F[3] * F[8], F[3] * F[7] - F[4] * F[6]},
@@ -393,7 +403,7 @@ HexRangeResult hex8_hyperelastic_forces(const ElementBlock& block, const Law& la
         if (stiffness) {
             // Total form: Q = k q, q_alpha = sum_a x_a gamma0_alpha,a = 8 (c_(4+alpha) - F h_alpha);
             // energy 1/2 k |q|^2, its change over the step k (q - dq/2) . dq exactly.
-            const real_t kh = hourglass_stiffness_g(hg, law.shear, vol0, G0);
+            const real_t kh = hourglass_stiffness_g(hg, shear, vol0, G0);
             for (int al = 0; al < 4; ++al) {
                 real_t fh[3], fdh[3];
                 for (int i = 0; i < 3; ++i) {
@@ -435,14 +445,22 @@ HexRangeResult hex8_hyperelastic_forces(const ElementBlock& block, const Law& la
             }
             r.hourglass_work += ah * q2 * dt;
         }
-        for (int k = 0; k < 6; ++k) {
-            real_t a[3], b[3];
-            mat_vec(T, G0[k], a);
-            mat_vec(Qc, G[k], b);
-            for (int i = 0; i < 3; ++i) W[k + 1][i] += a[i] - b[i];
+        if (diagonal_qc) {
+            const real_t q = Qc[0][0];
+            for (int k = 0; k < 6; ++k) {
+                real_t a[3];
+                mat_vec(T, G0[k], a);
+                for (int i = 0; i < 3; ++i) W[k + 1][i] += a[i] - q * G[k][i];
+            }
+        } else {
+            for (int k = 0; k < 6; ++k) {
+                real_t a[3], b[3];
+                mat_vec(T, G0[k], a);
+                mat_vec(Qc, G[k], b);
+                for (int i = 0; i < 3; ++i) W[k + 1][i] += a[i] - b[i];
+            }
         }
-        zero_corners(f);
-        hex_add_synthesis(W, f);
+        hex_synthesis<false>(W, f);
         r.dt_min = std::min(r.dt_min, elem_dt[ue]);
     }
     return r;

@@ -73,8 +73,10 @@ inline void hex_coefficients(const real_t p[8][3], real_t c[8][3]) {
 
 // The inverse map: f_a += 1/8 sum_k s_ka w_k for the 8 polynomial-basis vectors w (k = 0..7), i.e.
 // the corner values of a field given in the basis (1, xi, eta, zeta, xi eta, eta zeta, zeta xi,
-// xi eta zeta) up to the factor 1/8. f is (8 x 3), row a = node a.
-inline void hex_add_synthesis(const real_t w[8][3], real_t* f) {
+// xi eta zeta) up to the factor 1/8. f is (8 x 3), row a = node a. Add = false writes f instead
+// of adding to it (the same numbers as adding into zeroed corners: 0 + x = x exactly).
+template <bool Add = true>
+inline void hex_synthesis(const real_t w[8][3], real_t* f) {
     for (int i = 0; i < 3; ++i) {
         // In-plane part A = w0 + xi w1 + eta w2 + xi eta w4 and the zeta part
         // Z = w3 + xi w6 + eta w5 + xi eta w7 at the face nodes 0 (-,-) 1 (+,-) 2 (+,+) 3 (-,+).
@@ -85,11 +87,18 @@ inline void hex_add_synthesis(const real_t w[8][3], real_t* f) {
         const real_t A[4] = {pm - qm, pm + qm, pp + qp, pp - qp};
         const real_t Z[4] = {zpm - zqm, zpm + zqm, zpp + zqp, zpp - zqp};
         for (int a = 0; a < 4; ++a) {
-            f[3 * a + i] += 0.125 * (A[a] - Z[a]);
-            f[3 * (a + 4) + i] += 0.125 * (A[a] + Z[a]);
+            if constexpr (Add) {
+                f[3 * a + i] += 0.125 * (A[a] - Z[a]);
+                f[3 * (a + 4) + i] += 0.125 * (A[a] + Z[a]);
+            } else {
+                f[3 * a + i] = 0.125 * (A[a] - Z[a]);
+                f[3 * (a + 4) + i] = 0.125 * (A[a] + Z[a]);
+            }
         }
     }
 }
+
+inline void hex_add_synthesis(const real_t w[8][3], real_t* f) { hex_synthesis<true>(w, f); }
 
 // Exact volume and its derivatives G[k - 1] = dV/dc_k (k = 1..6; V depends on neither c0 nor c7).
 inline real_t hex_volume_derivatives(const real_t c[8][3], real_t G[6][3]) {

@@ -1,5 +1,7 @@
 #include "material/eigen_sym3.hpp"
 
+#include "material/hyperelastic_common.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <utility>
@@ -99,7 +101,86 @@ inline real_t largest_smith_root(real_t a) {
     return t;
 }
 
+// (t_2 - t_3)^2 = 12 - 3 t_1^2 below which spectrum_sym3 leaves the pair to eigen_sym3's rotation:
+// then |t_k^2 - 1| >= 0.3 for every root (projector denominators) and t_2 is found to round-off.
+constexpr real_t k_min_separation = 0.3;
+
 }  // namespace
+
+bool spectrum_sym3(const real_t a[6], SymSpectrum3& sp) {
+    sp.separated = false;
+    // The steps of eigen_sym3 up to the scaled invariants (see there).
+    const real_t mean = (a[0] + a[1] + a[2]) / 3.0;
+    real_t* d = sp.d;
+    d[0] = a[0] - mean;
+    d[1] = a[1] - mean;
+    d[2] = a[2] - mean;
+    d[3] = a[3];
+    d[4] = a[4];
+    d[5] = a[5];
+    real_t scale = 0;
+    for (int c = 0; c < 6; ++c) scale = std::max(scale, std::fabs(d[c]));
+    if (!(scale > 1e-290)) return false;
+    const real_t inv_scale = 1.0 / scale;
+    for (int c = 0; c < 6; ++c) d[c] *= inv_scale;
+    const real_t tr3 = (d[0] + d[1] + d[2]) / 3.0;
+    d[0] -= tr3;
+    d[1] -= tr3;
+    d[2] -= tr3;
+    real_t rescale = 0;
+    for (int c = 0; c < 6; ++c) rescale = std::max(rescale, std::fabs(d[c]));
+    if (!(rescale > 0)) return false;
+    const real_t inv_rescale = 1.0 / rescale;
+    for (int c = 0; c < 6; ++c) d[c] *= inv_rescale;
+    const real_t j2 = 0.5 * (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) + d[3] * d[3] + d[4] * d[4] + d[5] * d[5];
+    const real_t j3 = d[0] * (d[1] * d[2] - d[4] * d[4]) - d[3] * (d[3] * d[2] - d[4] * d[5]) +
+                      d[5] * (d[3] * d[4] - d[1] * d[5]);
+    const real_t rs = std::sqrt(j2 / 3.0);
+    const real_t cos3 = std::clamp(0.5 * j3 / (rs * rs * rs), -1.0, 1.0);
+    const real_t ac = std::fabs(cos3);
+    // Roots of t^3 - 3t - 2 ac: t1 (largest), t2 = (sqrt(12 - 3 t1^2) - t1) / 2 (middle, refined by
+    // one Newton step: simple root, |f'| >= 1.5 here), t3 = -t1 - t2 (trace 0).
+    const real_t t1 = largest_smith_root(ac);
+    const real_t disc = 12.0 - 3.0 * t1 * t1;
+    if (!(disc >= k_min_separation)) return false;
+    real_t t2 = 0.5 * (std::sqrt(disc) - t1);
+    t2 -= (t2 * (t2 * t2 - 3.0) - 2.0 * ac) / (3.0 * (t2 * t2 - 1.0));
+    const real_t t3 = -t1 - t2;
+    const real_t sign = cos3 >= 0 ? 1.0 : -1.0;  // the roots change sign with cos3
+    const real_t t[3] = {sign * t1, sign * t2, sign * t3};
+    for (int k = 0; k < 3; ++k) {
+        sp.t[k] = t[k];
+        sp.value[k] = mean + scale * (tr3 + rescale * (rs * t[k]));
+    }
+    sp.rs = rs;
+    sp.separated = true;
+    return true;
+}
+
+void assemble_from_projectors(const SymSpectrum3& sp, const real_t sk[3], real_t p, real_t sigma[6]) {
+    // In units of rs: dt = d / rs has eigenvalues t_k and J2 = 3, so n_k n_k^T =
+    // (dt^2 + t_k dt + (t_k^2 - 3) I) / (3 (t_k^2 - 1)).
+    real_t ca = 0, cb = 0, cc = 0;
+    for (int k = 0; k < 3; ++k) {
+        const real_t t = sp.t[k], t2 = t * t;
+        const real_t w = sk[k] / (3.0 * (t2 - 1.0));
+        ca += w;
+        cb += w * t;
+        cc += w * (t2 - 3.0);
+    }
+    const real_t inv_rs = 1.0 / sp.rs;
+    ca *= inv_rs * inv_rs;  // multiplies d^2
+    cb *= inv_rs;           // multiplies d
+    cc += p;
+    const real_t* d = sp.d;
+    const real_t q[6] = {d[0] * d[0] + d[3] * d[3] + d[5] * d[5], d[3] * d[3] + d[1] * d[1] + d[4] * d[4],
+                         d[5] * d[5] + d[4] * d[4] + d[2] * d[2], d[0] * d[3] + d[3] * d[1] + d[5] * d[4],
+                         d[3] * d[5] + d[1] * d[4] + d[4] * d[2], d[5] * d[0] + d[4] * d[3] + d[2] * d[5]};
+    for (int c = 0; c < 6; ++c) sigma[c] = ca * q[c] + cb * d[c];
+    sigma[0] += cc;
+    sigma[1] += cc;
+    sigma[2] += cc;
+}
 
 SymEigen3 eigen_sym3(const real_t a[6]) {
     SymEigen3 r{};

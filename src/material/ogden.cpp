@@ -7,6 +7,7 @@
 #include <limits>
 #include <stdexcept>
 
+
 #include <Eigen/Dense>
 #include <fmt/format.h>
 
@@ -87,42 +88,7 @@ Validation OgdenParameters::validate() const {
 // ---------------------------------------------------------------------------------------------
 // Law
 
-Ogden Ogden::from(const OgdenParameters& p) {
-    const Validation v = p.validate();
-    MYODYN_VERIFY(!v, "Ogden::from: invalid parameters: " + (v ? v->field + ": " + v->message : std::string()));
-    Ogden o;
-    real_t two_g = 0;
-    for (int i = 0; i < k_max_ogden_terms; ++i) {
-        if (p.mu[i] == 0) continue;
-        o.mu[o.n_terms] = p.mu[i];
-        o.alpha[o.n_terms] = p.alpha[i];
-        two_g += p.mu[i] * p.alpha[i];
-        ++o.n_terms;
-    }
-    MYODYN_VERIFY(o.n_terms > 0 && two_g > 0, "Ogden::from: no (MU, ALPHA) pair with a positive shear modulus "
-                                               "(for N > 0 run fit_ogden first)");
-    o.shear = 0.5 * two_g;
-    o.bulk = bulk_from_poisson(o.shear, std::fabs(p.pr));
-    o.density = p.ro;
-    o.prony = Prony::from(p.prony);
-    return o;
-}
-
 namespace {
-
-// Logarithms of the modified principal stretches, ln(lb_k) = ln(lambda_k) - ln(J)/3, from the
-// eigenvalues beta_k of b - I: ln(lambda_k) = log1p(beta_k) / 2. The mean is taken over the three
-// values so that sum_k ln(lb_k) = 0 to round-off (isochoric by construction).
-inline bool modified_log_stretches(const SymEigen3& e, real_t lb[3]) {
-    real_t l[3];
-    for (int k = 0; k < 3; ++k) {
-        if (!(e.value[k] > -1.0)) return false;
-        l[k] = 0.5 * std::log1p(e.value[k]);
-    }
-    const real_t mean = (l[0] + l[1] + l[2]) / 3.0;
-    for (int k = 0; k < 3; ++k) lb[k] = l[k] - mean;
-    return true;
-}
 
 // ---- Even integer exponents alpha = 2m, 1 <= |m| <= k_max_power: no eigen-solve ----
 // The lb_k^alpha are the eigenvalues of bbar^m = J^(-2m/3) b^m (same eigenvectors), so the term's
@@ -138,6 +104,79 @@ inline int even_power(real_t alpha) {
     const real_t m = 0.5 * alpha;
     if (!(std::fabs(m) <= k_max_power) || m != std::trunc(m)) return 0;
     return static_cast<int>(m);
+}
+
+}  // namespace
+
+Ogden Ogden::from(const OgdenParameters& p) {
+    const Validation v = p.validate();
+    MYODYN_VERIFY(!v, "Ogden::from: invalid parameters: " + (v ? v->field + ": " + v->message : std::string()));
+    Ogden o;
+    real_t two_g = 0;
+    for (int i = 0; i < k_max_ogden_terms; ++i) {
+        if (p.mu[i] == 0) continue;
+        o.mu[o.n_terms] = p.mu[i];
+        o.alpha[o.n_terms] = p.alpha[i];
+        two_g += p.mu[i] * p.alpha[i];
+        ++o.n_terms;
+    }
+    MYODYN_VERIFY(o.n_terms > 0 && two_g > 0, "Ogden::from: no (MU, ALPHA) pair with a positive shear modulus "
+                                               "(for N > 0 run fit_ogden first)");
+    o.all_even = true;
+    for (int i = 0; i < o.n_terms; ++i) {
+        o.even_m[i] = even_power(o.alpha[i]);
+        o.all_even = o.all_even && o.even_m[i] != 0;
+    }
+    o.shear = 0.5 * two_g;
+    o.bulk = bulk_from_poisson(o.shear, std::fabs(p.pr));
+    o.density = p.ro;
+    o.prony = Prony::from(p.prony);
+    return o;
+}
+
+namespace {
+
+// Logarithms of the modified principal stretches, ln(lb_k) = ln(lambda_k) - ln(J)/3, from the
+// eigenvalues beta_k of b - I: ln(lambda_k) = log1p(beta_k) / 2. The mean is taken over the three
+// values so that sum_k ln(lb_k) = 0 to round-off (isochoric by construction). Reference form
+// (std::log1p), used by strain_energy.
+inline bool modified_log_stretches(const SymEigen3& e, real_t lb[3]) {
+    real_t l[3];
+    for (int k = 0; k < 3; ++k) {
+        if (!(e.value[k] > -1.0)) return false;
+        l[k] = 0.5 * std::log1p(e.value[k]);
+    }
+    const real_t mean = (l[0] + l[1] + l[2]) / 3.0;
+    for (int k = 0; k < 3; ++k) lb[k] = l[k] - mean;
+    return true;
+}
+
+// ---- expm1 and log1p of the principal stretches: glibc's ----
+// Two-lane forms were tried: SLEEF's SSE4 u10 functions (libsleef-dev) cost more instructions than
+// glibc's scalar calls here (2692 against 2071 per 2-term tet element-cycle), and a hand-written
+// polynomial version, while faster (1902), re-implements what libm already provides. So the
+// scalar library functions, two at a time to keep the call sites of the vector form.
+struct v2d {
+    real_t v[2];
+    real_t operator[](int i) const { return v[i]; }
+};
+
+constexpr real_t k_expm1_max = 700;
+
+inline v2d expm1_v2(v2d x) { return {{std::expm1(x.v[0]), std::expm1(x.v[1])}}; }
+inline v2d log1p_half_v2(v2d x) { return {{0.5 * std::log1p(x.v[0]), 0.5 * std::log1p(x.v[1])}}; }
+
+// x^n for an integer n >= 0 by repeated squaring (unrolled: N is a constant).
+template <unsigned N>
+inline real_t int_power(real_t x) {
+    real_t r = 1;
+    unsigned n = N;
+    while (n) {
+        if (n & 1u) r *= x;
+        x *= x;
+        n >>= 1u;
+    }
+    return r;
 }
 
 // c = a b for commuting symmetric a, b (Voigt xx yy zz xy yz zx): c is symmetric.
@@ -156,12 +195,13 @@ inline void combine_powers(const real_t pp[6], const real_t pq[6], real_t r[6]) 
     for (int c = 0; c < 6; ++c) r[c] += pp[c] + pq[c];
 }
 
-// P_m = b^m - I for m != 0, by repeated squaring from P_1 = bm (m > 0) or P_-1 (m < 0).
-inline void power_minus_identity(const real_t p1[6], const real_t pm1[6], int m, real_t out[6]) {
+// P_n = b^n - I (n = N >= 1) by repeated squaring from P_1 (or P_-1 for b^-n); N is a constant so
+// that the ladder is unrolled.
+template <unsigned N>
+inline void power_minus_identity(const real_t first[6], real_t out[6]) {
     real_t base[6], tmp[6];
-    const real_t* first = m > 0 ? p1 : pm1;
     for (int c = 0; c < 6; ++c) base[c] = first[c];
-    unsigned n = static_cast<unsigned>(m > 0 ? m : -m);
+    unsigned n = N;
     bool have = false;
     while (true) {
         if (n & 1u) {
@@ -180,16 +220,26 @@ inline void power_minus_identity(const real_t p1[6], const real_t pm1[6], int m,
     }
 }
 
-// x^n for an integer n >= 0 by repeated squaring.
-inline real_t int_power(real_t x, unsigned n) {
-    real_t r = 1;
-    while (n) {
-        if (n & 1u) r *= x;
-        x *= x;
-        n >>= 1u;
-    }
-    return r;
+// One term's P_m (m != 0) and its scale J^(-2m/3) = t^(-2m), from inv_t2 = t^-2 (m > 0) or t2 (m < 0).
+template <unsigned N>
+[[gnu::always_inline]] inline real_t term_power(const real_t first[6], real_t scale_base, real_t p[6]) {
+    power_minus_identity<N>(first, p);
+    return int_power<N>(scale_base);
 }
+
+[[gnu::always_inline]] inline real_t term_power(unsigned n, const real_t first[6], real_t scale_base, real_t p[6]) {
+    switch (n) {
+        case 1: return term_power<1>(first, scale_base, p);
+        case 2: return term_power<2>(first, scale_base, p);
+        case 3: return term_power<3>(first, scale_base, p);
+        case 4: return term_power<4>(first, scale_base, p);
+        case 5: return term_power<5>(first, scale_base, p);
+        case 6: return term_power<6>(first, scale_base, p);
+        case 7: return term_power<7>(first, scale_base, p);
+        default: return term_power<8>(first, scale_base, p);
+    }
+}
+static_assert(k_max_power == 8, "term_power dispatches m = 1..8");
 
 // The whole evaluation for a set of even integer exponents (see above); J > 0.
 PointResult evaluate_even_powers(const Ogden& o, const Kinematics& kin, const real_t F[9], real_t dt,
@@ -198,7 +248,7 @@ PointResult evaluate_even_powers(const Ogden& o, const Kinematics& kin, const re
     // P_-1 = b^-1 - I = -adj(b) (b - I) / J^2, needed only for negative exponents.
     real_t pm1[6] = {0, 0, 0, 0, 0, 0};
     bool negative = false;
-    for (int i = 0; i < o.n_terms; ++i) negative = negative || o.alpha[i] < 0;
+    for (int i = 0; i < o.n_terms; ++i) negative = negative || o.even_m[i] < 0;
     if (negative) {
         const real_t b[6] = {1 + bm[0], 1 + bm[1], 1 + bm[2], bm[3], bm[4], bm[5]};
         const real_t adj[6] = {b[1] * b[2] - b[4] * b[4], b[0] * b[2] - b[5] * b[5], b[0] * b[1] - b[3] * b[3],
@@ -214,10 +264,10 @@ PointResult evaluate_even_powers(const Ogden& o, const Kinematics& kin, const re
     real_t tau[6] = {0, 0, 0, 0, 0, 0};  // deviatoric Kirchhoff stress
     real_t shear_t = 0;                  // upper estimate of the current shear tangent (Kirchhoff)
     for (int i = 0; i < o.n_terms; ++i) {
-        const int m = even_power(o.alpha[i]);
-        real_t p[6] = {0, 0, 0, 0, 0, 0};
-        power_minus_identity(bm, pm1, m, p);
-        const real_t scale = m > 0 ? int_power(inv_t2, static_cast<unsigned>(m)) : int_power(t2, static_cast<unsigned>(-m));
+        const int m = o.even_m[i];
+        real_t p[6];
+        const real_t scale = m > 0 ? term_power(static_cast<unsigned>(m), bm, inv_t2, p)
+                                   : term_power(static_cast<unsigned>(-m), pm1, t2, p);
         const real_t mean = (p[0] + p[1] + p[2]) / 3.0;
         const real_t dev[6] = {p[0] - mean, p[1] - mean, p[2] - mean, p[3], p[4], p[5]};
         const real_t ms = o.mu[i] * scale;
@@ -232,9 +282,14 @@ PointResult evaluate_even_powers(const Ogden& o, const Kinematics& kin, const re
     // Volumetric: U = K (J - 1 - ln J), p = dU/dJ = K (J - 1) / J.
     const real_t pressure = o.bulk * kin.jm1 * inv_j;
     for (int c = 0; c < 6; ++c) sigma[c] = tau[c] * inv_j + (c < 3 ? pressure : 0.0);
-    o.prony.update(F, kin.h, inv_j, dt, hist_n, hist_np1, sigma);
+    if (o.prony.n_terms > 0) o.prony.update(F, kin.h, inv_j, dt, hist_n, hist_np1, sigma);
     const real_t modulus = o.bulk * inv_j + 4.0 / 3.0 * (shear_t * inv_j + o.prony.instantaneous_shear());
     return {modulus, all_finite(sigma)};
+}
+
+inline PointResult failed_point(real_t sigma[6]) {
+    for (int c = 0; c < 6; ++c) sigma[c] = 0;
+    return {0, false};
 }
 
 }  // namespace
@@ -242,23 +297,47 @@ PointResult evaluate_even_powers(const Ogden& o, const Kinematics& kin, const re
 PointResult Ogden::evaluate(const real_t F[9], real_t dt, const real_t* hist_n, real_t* hist_np1,
                             real_t sigma[6]) const {
     const Kinematics kin = compute_kinematics(F);
-    bool all_even = true;
-    for (int i = 0; i < n_terms; ++i) all_even = all_even && even_power(alpha[i]) != 0;
     if (all_even && kin.j > 0) return evaluate_even_powers(*this, kin, F, dt, hist_n, hist_np1, sigma);
-    const SymEigen3 e = eigen_sym3(kin.bm);
-    real_t lb[3];
-    if (!(kin.j > 0) || !modified_log_stretches(e, lb)) {
-        for (int c = 0; c < 6; ++c) sigma[c] = 0;
-        return {0, false};
+    // Eigenvalues beta_k of b - I; eigenvectors only when two stretches are close (else the
+    // stress is assembled from the projectors, hyperelastic_common.hpp).
+    SymSpectrum3 sp;
+    SymEigen3 e;
+    const bool separated = spectrum_sym3(kin.bm, sp);
+    if (!separated) e = eigen_sym3(kin.bm);
+    const real_t* beta = separated ? sp.value : e.value;
+    // A NaN fails one of the tests.
+    for (int k = 0; k < 3; ++k)
+        if (!(beta[k] > -1.0) || !(beta[k] < 1e300)) return failed_point(sigma);
+    if (!(kin.j > 0)) return failed_point(sigma);
+    // ln lb_k = log1p(beta_k) / 2 - mean (see modified_log_stretches), two lanes at a time.
+    const v2d l01 = log1p_half_v2(v2d{{beta[0], beta[1]}});
+    const real_t l2 = 0.5 * std::log1p(beta[2]);
+    const real_t lmean = (l01[0] + l01[1] + l2) / 3.0;
+    const real_t lb[3] = {l01[0] - lmean, l01[1] - lmean, l2 - lmean};
+    // x_ik = lb_k^alpha_i - 1 = expm1(alpha_i ln lb_k), all terms and stretches two at a time.
+    real_t x[3 * k_max_ogden_terms + 1];
+    const int nx = 3 * n_terms;
+    real_t amax = 0;
+    for (int i = 0; i < n_terms; ++i) {
+        amax = std::max(amax, std::fabs(alpha[i]));
+        for (int k = 0; k < 3; ++k) x[3 * i + k] = alpha[i] * lb[k];
+    }
+    x[nx] = 0;  // pad of an odd count
+    if (amax * std::max(std::fabs(lb[0]), std::max(std::fabs(lb[1]), std::fabs(lb[2]))) <= k_expm1_max) {
+        for (int j = 0; j < nx; j += 2) {
+            const v2d r = expm1_v2(v2d{{x[j], x[j + 1]}});
+            x[j] = r[0];
+            x[j + 1] = r[1];
+        }
+    } else {  // beyond the range of expm1_v2 (overflowing stretches): the library function
+        for (int j = 0; j < nx; ++j) x[j] = std::expm1(x[j]);
     }
     // Deviatoric principal Kirchhoff stress: sum_i mu_i (lb_k^a_i - mean_m lb_m^a_i), formed from
     // expm1 so that the O(strain) differences are exact at small strain.
     real_t tau[3] = {0, 0, 0};
     real_t shear_t = 0;  // upper estimate of the current shear tangent (Kirchhoff)
     for (int i = 0; i < n_terms; ++i) {
-        const real_t x0 = std::expm1(alpha[i] * lb[0]);
-        const real_t x1 = std::expm1(alpha[i] * lb[1]);
-        const real_t x2 = std::expm1(alpha[i] * lb[2]);
+        const real_t x0 = x[3 * i], x1 = x[3 * i + 1], x2 = x[3 * i + 2];
         const real_t mean = (x0 + x1 + x2) / 3.0;
         tau[0] += mu[i] * (x0 - mean);
         tau[1] += mu[i] * (x1 - mean);
@@ -269,8 +348,9 @@ PointResult Ogden::evaluate(const real_t F[9], real_t dt, const real_t* hist_n, 
     const real_t s[3] = {tau[0] * inv_j, tau[1] * inv_j, tau[2] * inv_j};
     // Volumetric: U = K (J - 1 - ln J), p = dU/dJ = K (J - 1) / J.
     const real_t p = bulk * kin.jm1 * inv_j;
-    assemble_spectral(e, s, p, sigma);
-    prony.update(F, kin.h, inv_j, dt, hist_n, hist_np1, sigma);
+    if (separated) assemble_from_projectors(sp, s, p, sigma);
+    else assemble_spectral(e, s, p, sigma);
+    if (prony.n_terms > 0) prony.update(F, kin.h, inv_j, dt, hist_n, hist_np1, sigma);
     // Dilatational tangent of the Cauchy pressure, dp/d ln J = K / J (stiffens in compression).
     const real_t m = bulk * inv_j + 4.0 / 3.0 * (shear_t * inv_j + prony.instantaneous_shear());
     return {m, all_finite(sigma)};

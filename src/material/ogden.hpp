@@ -85,6 +85,10 @@ struct Ogden {
     real_t bulk = 0;                        // K from G and |PR|
     real_t density = 0;                     // RO
     Prony prony;
+    // Set by from(): m_i = alpha_i / 2 where alpha_i is an even integer with 1 <= |m_i| <= 8, else 0;
+    // all_even when every term has one (the eigen-free path of ogden.cpp).
+    int even_m[k_max_ogden_terms] = {};
+    bool all_even = false;
 
     // Precondition: p.validate() is nullopt and, for N > 0, MU/ALPHA hold the fitted pairs.
     static Ogden from(const OgdenParameters& p);
