@@ -120,8 +120,16 @@ TEST(BicepsStudyRegression, CoarseStudyMatchesTheReferenceAndThePapersTrends) {
                 // at the reference depth); the paper's F/d at each run's own maximum is reported
                 // but does not rise at low activation here (docs/studies/biceps.md, "Stiffness").
                 EXPECT_GT(normal[i]->secant_stiffness, normal[i - 1]->secant_stiffness) << normal[i]->name;
+                EXPECT_GT(normal[i]->rebound_speed, 0.0) << normal[i]->name;  // the momentum comes back
             } else
                 EXPECT_GT(normal[i]->peak_displacement, normal[i - 1]->peak_displacement) << normal[i]->name;
+        }
+    }
+    // The energy bound for the isometric impact, at every activation level: the balance
+    // within 3 % (the fibres' explicit force-velocity damper is the error; TSSFAC 0.45 there).
+    for (const auto& r : results) {
+        if (r.kind == "impact") {
+            EXPECT_LT(r.energy_error, 0.03) << r.name;
         }
     }
     // Without activation the free end does not move (no gravity in the study).
