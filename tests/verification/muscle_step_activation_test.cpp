@@ -20,37 +20,23 @@
 
 #include "build/hill_curve_tables.hpp"
 #include "material/hill_curves.hpp"
+#include "muscle_truss_fixture.hpp"
 #include "support/decks.hpp"
 
 namespace myodyn {
 namespace {
 
 namespace hill = material::hill;
+using namespace muscle_fixture;  // k_lopt, k_area, k_pis, ..., muscle_card
 
 // SI units, the muscle of muscle_truss_test.cpp: Lopt 5 cm, A 1 cm^2, PIS 300 kPa, V0 = 10 Lopt/s.
-constexpr double k_lopt = 0.05, k_area = 1e-4, k_pis = 3e5, k_srm = 10.0, k_ssm = 0.6, k_cer = 4.0;
-constexpr double k_rho = 100.0;
 constexpr double k_activation = 0.5;
 // Tendon: L 5 cm, A 1 cm^2, E 5 MPa -> k = E A/L = 1e4 N/m; rho 4000 -> 10 g on node 2.
 constexpr double k_tendon_length = 0.05, k_tendon_e = 5e6, k_tendon_rho = 4000.0;
 constexpr double k_tendon_k = k_tendon_e * k_area / k_tendon_length;
-const hill::HillShape k_shape{};
 
 std::string step_activation_deck(double end_time) {
-    build::HillMat156Card c;
-    c.mid = 1;
-    c.ro = k_rho;
-    c.sno = 1.0;
-    c.sigma0 = k_pis;
-    c.max_strain_rate = k_srm;
-    c.ssm = k_ssm;
-    c.cer = k_cer;
-    c.alm = k_activation;
-    c.svs_curve = 10;
-    c.svr_curve = 11;
-    c.shape = k_shape;
-    c.sampling.tolerance = 1e-6;
-    c.sampling.max_points = 20000;
+    const build::HillMat156Card c = muscle_fixture::muscle_card(1.0, k_activation);
     std::string d = "*KEYWORD\n";
     d += fmt::format("*NODE\n1,0,0,0,7,7\n2,{:.17g},0,0,5,7\n3,{:.17g},0,0,7,7\n", k_lopt,
                      k_lopt + k_tendon_length);

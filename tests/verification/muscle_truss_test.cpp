@@ -23,33 +23,20 @@
 #include "build/hill_curve_tables.hpp"
 #include "material/hill_curves.hpp"
 #include "output/checkpoint.hpp"
+#include "muscle_truss_fixture.hpp"
 #include "support/decks.hpp"
 
 namespace myodyn {
 namespace {
 
 namespace hill = material::hill;
+using namespace muscle_fixture;  // k_lopt, k_area, k_pis, ..., muscle_card
 
 // SI units: a 5 cm muscle of 1 cm^2 with 300 kPa, V0 = 10 Lopt/s.
-constexpr double k_lopt = 0.05, k_area = 1e-4, k_pis = 3e5, k_srm = 10.0, k_ssm = 0.6, k_cer = 4.0;
-constexpr double k_rho = 100.0;  // small: node inertia negligible against the muscle force
-const hill::HillShape k_shape{};
 
 // The truss from node 1 (fixed, x = 0) to node 2 at x = stretch0 * Lopt, l_orig = Lopt.
 std::string muscle_deck(double stretch0, double alm, const std::string& extra, double end_time, int tc2 = 7) {
-    build::HillMat156Card c;
-    c.ro = k_rho;
-    c.sno = stretch0;
-    c.sigma0 = k_pis;
-    c.max_strain_rate = k_srm;
-    c.ssm = k_ssm;
-    c.cer = k_cer;
-    c.alm = alm;
-    c.svs_curve = 10;
-    c.svr_curve = 11;
-    c.shape = k_shape;
-    c.sampling.tolerance = 1e-6;
-    c.sampling.max_points = 20000;
+    const build::HillMat156Card c = muscle_fixture::muscle_card(stretch0, alm);
     std::string d = "*KEYWORD\n";
     d += fmt::format("*NODE\n1,0,0,0,7,7\n2,{:.17g},0,0,{},7\n", stretch0 * k_lopt, tc2);
     d += fmt::format("*PART\nmuscle\n1,1,1\n*SECTION_BEAM\n1,3\n{:.17g},\n", k_area);

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <sstream>
 
@@ -79,17 +80,26 @@ TEST_F(OutputAscii, NodoutEqualsNodoutCsv) {
     }
 }
 
-TEST_F(OutputAscii, GlstatEqualsGlstatCsv) {
-    // " label.........value": the label is padded with dots to column 32, the value follows.
+// glstat's blocks: " label.........value", the label padded with dots to column 32, the value
+// (%14.5E) in columns 33-46; a block starts at " dt of cycle". `on_line` sees each label and what
+// follows the value (e.g. " wall# 1").
+std::vector<std::map<std::string, double>> glstat_blocks(
+    const std::string& path, const std::function<void(const std::string&, const std::string&)>& on_line = {}) {
     std::vector<std::map<std::string, double>> blocks;
-    for (const std::string& l : read_lines(dir_ + "/glstat")) {
+    for (const std::string& l : read_lines(path)) {
         if (l.find(" dt of cycle") == 0) blocks.emplace_back();
         else if (!blocks.empty() && l.size() >= 46 && l[31] == '.') {
             std::string label = l.substr(1, 31);
             while (!label.empty() && (label.back() == '.' || label.back() == ' ')) label.pop_back();
             blocks.back()[label] = std::stod(l.substr(32, 14));
+            if (on_line) on_line(label, l.substr(46));
         }
     }
+    return blocks;
+}
+
+TEST_F(OutputAscii, GlstatEqualsGlstatCsv) {
+    std::vector<std::map<std::string, double>> blocks = glstat_blocks(dir_ + "/glstat");  // operator[] below
     const auto csv = test::read_csv(dir_ + "/glstat.csv");
     ASSERT_EQ(blocks.size(), csv.rows.size());
     const std::map<std::string, std::string> twin = {
@@ -326,17 +336,11 @@ TEST_F(OutputAsciiWalls, RwforcEqualsRwforcCsv) {
 }
 
 TEST_F(OutputAsciiWalls, GlstatStonewallAndSlidingEnergyAddUpToTheCsvContactEnergy) {
-    std::vector<std::map<std::string, double>> blocks;
     int wall_suffix = 0;
-    for (const std::string& l : read_lines(dir_ + "/glstat")) {
-        if (l.find(" dt of cycle") == 0) blocks.emplace_back();
-        else if (!blocks.empty() && l.size() >= 46 && l[31] == '.') {
-            std::string label = l.substr(1, 31);
-            while (!label.empty() && (label.back() == '.' || label.back() == ' ')) label.pop_back();
-            blocks.back()[label] = std::stod(l.substr(32, 14));
-            if (label == "stonewall energy") wall_suffix += l.substr(46) == " wall# 1";
-        }
-    }
+    std::vector<std::map<std::string, double>> blocks =
+        glstat_blocks(dir_ + "/glstat", [&](const std::string& label, const std::string& rest) {
+            if (label == "stonewall energy") wall_suffix += rest == " wall# 1";
+        });
     const auto csv = test::read_csv(dir_ + "/glstat.csv");
     ASSERT_EQ(blocks.size(), csv.rows.size());
     EXPECT_EQ(wall_suffix, static_cast<int>(blocks.size()));
