@@ -9,7 +9,9 @@
 #include <stdexcept>
 
 #include <fmt/format.h>
+#include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include "io/compile.hpp"
 
@@ -89,7 +91,17 @@ CliResult run_cli(const std::vector<std::string>& args) {
 }
 
 std::string temp_dir(const std::string& name) {
-    const std::filesystem::path p = std::filesystem::path(MYODYN_TEST_TMP) / name;
+    // ctest runs every test in its own process, in parallel: tests that share a folder name must
+    // not share (and remove) each other's folder. The folder is therefore keyed by the running
+    // test (or by the process outside a test body, e.g. in SetUpTestSuite).
+    std::string key;
+    if (const auto* info = ::testing::UnitTest::GetInstance()->current_test_info())
+        key = std::string(info->test_suite_name()) + "." + info->name();
+    else
+        key = "pid" + std::to_string(::getpid());
+    for (char& c : key)
+        if (c == '/' || c == '\\' || c == ' ') c = '_';
+    const std::filesystem::path p = std::filesystem::path(MYODYN_TEST_TMP) / name / key;
     std::filesystem::remove_all(p);
     std::filesystem::create_directories(p);
     return p.string();
