@@ -64,6 +64,8 @@ struct BlockState {
     std::vector<real_t> mass;         // (n_elements) physical element mass
     std::vector<real_t> added_mass;   // (n_elements) mass added by mass scaling
     std::vector<real_t> hourglass;    // hypoelastic hex8 ELFORM 1, IHQ 4/5: (n_elements x 4 x 3) hourglass force Q
+    std::vector<real_t> hourglass_energy;  // hex8 ELFORM 1 (hourglass control): (n_elements) hourglass work since
+                                           // t = 0; its sum is Energies::hourglass (round-off). Empty elsewhere.
     std::vector<real_t> point_stress; // hex8 ELFORM 2: (n_elements x 8 x 6) Cauchy stress per Gauss point
 };
 

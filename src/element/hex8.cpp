@@ -184,6 +184,7 @@ HexRangeResult hex8_elastic_forces(const ElementBlock& block, const material::El
                                    real_t* elem_dt) {
     HexRangeResult r;
     const real_t dt = in.dt;
+    real_t* hg_energy = arrays.hourglass_energy;
     for (index_t e = e0; e < e1; ++e) {
         const std::size_t ue = us(e);
         real_t* f = corner_force + 24 * ue;
@@ -233,6 +234,9 @@ HexRangeResult hex8_elastic_forces(const ElementBlock& block, const material::El
 
         real_t g[4][8];
         hourglass_shape(hg, c, B, vol, g);
+        // The element's hourglass work: the same terms r.hourglass_work adds, in the same order
+        // (r.hourglass_work keeps its own running sum, so glstat's bits do not depend on it).
+        real_t e_hg = 0;
         if (hg.stiffness()) {
             // Q(n+1) = R Q(n) + k dq, dq = dt qdot; work = 1/2 (Q(n) + Q(n+1)) . dq.
             real_t R[3][3], qdot[4][3], Q[4][3];
@@ -247,14 +251,18 @@ HexRangeResult hex8_elastic_forces(const ElementBlock& block, const material::El
                 for (int i = 0; i < 3; ++i) {
                     const real_t dq = dt * qdot[al][i];
                     Q[al][i] = qr[i] + k * dq;
-                    r.hourglass_work += 0.5 * (qr[i] + Q[al][i]) * dq;
+                    const real_t work = 0.5 * (qr[i] + Q[al][i]) * dq;
+                    r.hourglass_work += work;
+                    e_hg += work;
                     qh[3 * al + i] = Q[al][i];
                 }
             }
             add_hourglass_forces(Q, g, f);
         } else {
-            r.hourglass_work += add_viscous_hourglass(hg, rho, cs, vol, dt, vel, g, f);
+            e_hg = add_viscous_hourglass(hg, rho, cs, vol, dt, vel, g, f);
+            r.hourglass_work += e_hg;
         }
+        if (hg_energy != nullptr) hg_energy[ue] += e_hg;
         if (!std::isfinite(s[0] + s[1] + s[2] + s[3] + s[4] + s[5]) && r.diag.failure == Failure::none)
             r.diag = Diagnostics{Failure::not_finite, k_no_index, e, 0};
         r.dt_min = std::min(r.dt_min, elem_dt[ue]);
@@ -292,6 +300,7 @@ HexRangeResult hex8_hyperelastic_forces(const ElementBlock& block, const Law& la
     real_t* stress = bs.stress.data();
     real_t* bulk_q = bs.bulk_q.data();
     real_t* history = bs.history.data();
+    real_t* hg_energy = arrays.hourglass_energy;
     const real_t density = law.density, shear = law.shear, bulk_q1 = in.bulk_q1, bulk_q2 = in.bulk_q2;
     // Without viscous damping and with the stiffness form (or IHQ 1) the current-configuration
     // stress multiplying G_k is q I: q G_k instead of a 3 x 3 product (the same numbers).
@@ -399,6 +408,7 @@ HexRangeResult hex8_hyperelastic_forces(const ElementBlock& block, const Law& la
         // -(Qc) multiplies the current G_k: bulk viscosity q I minus the viscous damping stress.
         real_t Qc[3][3] = {{bv.q - sv[0], -sv[3], -sv[5]}, {-sv[3], bv.q - sv[1], -sv[4]}, {-sv[5], -sv[4], bv.q - sv[2]}};
         real_t W[8][3] = {};
+        real_t e_hg = 0;  // the element's hourglass work: the terms of r.hourglass_work, in its order
 
         if (stiffness) {
             // Total form: Q = k q, q_alpha = sum_a x_a gamma0_alpha,a = 8 (c_(4+alpha) - F h_alpha);
@@ -413,7 +423,9 @@ HexRangeResult hex8_hyperelastic_forces(const ElementBlock& block, const Law& la
                 for (int i = 0; i < 3; ++i) {
                     const real_t q = 8 * (c[4 + al][i] - fh[i]);
                     const real_t dq = dt * 8 * (cv[4 + al][i] - fdh[i]);
-                    r.hourglass_work += kh * (q - 0.5 * dq) * dq;
+                    const real_t work = kh * (q - 0.5 * dq) * dq;
+                    r.hourglass_work += work;
+                    e_hg += work;
                     const real_t Q = kh * q;
                     W[4 + al][i] += 8 * Q;
                     for (int j = 0; j < 3; ++j) T[i][j] -= 8 * inv_vol0 * Q * h0[al][j];
@@ -443,8 +455,10 @@ HexRangeResult hex8_hyperelastic_forces(const ElementBlock& block, const Law& la
                         for (int j = 0; j < 3; ++j) Qc[i][j] += 8 * inv_vol * Q * c[4 + al][j];
                 }
             }
-            r.hourglass_work += ah * q2 * dt;
+            e_hg = ah * q2 * dt;
+            r.hourglass_work += e_hg;
         }
+        if (hg_energy != nullptr) hg_energy[ue] += e_hg;
         if (diagonal_qc) {
             const real_t q = Qc[0][0];
             for (int k = 0; k < 6; ++k) {

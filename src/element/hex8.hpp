@@ -15,7 +15,9 @@
 //   Viscous: Q_alpha = a_h qdot_alpha, a_h = QM rho c V^(2/3) / 4, qdot_alpha = sum_a v_a g_alpha,a;
 //   stiffness: Q_alpha += k dq_alpha, k = (7/216) QM G V sum_a |b_a|^2 (QM = 1 gives the
 //   deviatoric hourglass stiffness of a fully integrated cube, see docs/elements.md);
-//   nodal force f_a += sum_alpha Q_alpha g_alpha,a; hourglass work reported separately.
+//   nodal force f_a += sum_alpha Q_alpha g_alpha,a; hourglass work reported separately (per range,
+//   and per element in HexArrays::hourglass_energy: the same increments, so the elements add up to
+//   the range's work to round-off).
 // ELFORM 2: selectively reduced, 2x2x2 Gauss points for the deviatoric part, mean dilatation
 // (B-bar / F-bar with J = V / V0) for the volumetric part (T.J.R. Hughes, "Generalization of
 // selective integration procedures to anisotropic and nonlinear media", IJNME 15 (1980)
@@ -61,6 +63,8 @@ struct HexArrays {
     const real_t* x0 = nullptr;         // (n_nodes x 3) reference coordinates (TL kernels)
     real_t* hourglass_force = nullptr;  // (n_elements x 4 x 3) hypoelastic IHQ 4/5: Q_alpha,i, zero at t = 0
     real_t* point_stress = nullptr;     // ELFORM 2: (n_elements x 8 x 6) Cauchy stress per Gauss point
+    real_t* hourglass_energy = nullptr; // ELFORM 1: (n_elements) hourglass work since t = 0; the kernels add each
+                                        // element's share of RangeResult::hourglass_work (nullptr: not kept)
 };
 
 // Exact reference volume of each hex (n_elements); throws InputError naming element and part for
@@ -88,7 +92,8 @@ void hex8_add_lumped_mass(const ElementBlock& block, std::span<const real_t> ref
 real_t hex8_characteristic_length(const real_t p[8][3]);
 
 // ELFORM 1, hypoelastic. Writes corner_force (n_elements x 8 x 3 for the block) and elem_dt for
-// elements [e0, e1); bs.stress, bs.bulk_q and arrays.hourglass_force (IHQ 4/5) are updated.
+// elements [e0, e1); bs.stress, bs.bulk_q, arrays.hourglass_force (IHQ 4/5) and
+// arrays.hourglass_energy (when given) are updated.
 HexRangeResult hex8_elastic_forces(const ElementBlock& block, const material::ElasticSolid& mat,
                                    const HourglassControl& hg, BlockState& bs, const HexArrays& arrays,
                                    const StepInput& in, index_t e0, index_t e1, real_t* corner_force,

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "output/derived.hpp"
+#include "solver/element_dispatch.hpp"
 
 namespace myodyn::output {
 
@@ -165,6 +166,7 @@ void put_state(ByteWriter& w, const State& s) {
         w.put_vector(b.mass);
         w.put_vector(b.added_mass);
         w.put_vector(b.hourglass);
+        w.put_vector(b.hourglass_energy);
         w.put_vector(b.point_stress);
     }
     put_mechanics(w, s);
@@ -211,6 +213,7 @@ State get_state(ByteReader& r) {
         b.mass = r.get_vector<real_t>();
         b.added_mass = r.get_vector<real_t>();
         b.hourglass = r.get_vector<real_t>();
+        b.hourglass_energy = r.get_vector<real_t>();
         b.point_stress = r.get_vector<real_t>();
     }
     get_mechanics(r, s);
@@ -236,7 +239,10 @@ void check_shapes(const Model& m, const State& s, const std::string& path) {
     for (std::size_t b = 0; ok && b < m.blocks.size(); ++b) {
         const std::size_t ne = us(m.blocks[b].n_elements);
         const BlockState& bs = s.blocks[b];
-        ok = bs.reference.size() == ne && bs.mass.size() == ne && bs.added_mass.size() == ne;
+        // The kernels write hourglass_energy of the blocks with hourglass control without checking its size.
+        const std::size_t ne_hg = solver::has_hourglass_control(m, m.blocks[b]) ? ne : 0;
+        ok = bs.reference.size() == ne && bs.mass.size() == ne && bs.added_mass.size() == ne &&
+             bs.hourglass_energy.size() == ne_hg;
     }
     if (!ok) throw CheckpointError(fmt::format("checkpoint '{}': its state does not fit this deck's mesh", path));
 }

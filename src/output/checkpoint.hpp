@@ -22,13 +22,14 @@
 
 namespace myodyn::output {
 
-inline constexpr std::uint32_t k_checkpoint_format = 4;  // 3: State::function_locals; 4: per-wall energies
+// 3: State::function_locals; 4: per-wall energies; 5: BlockState::hourglass_energy
+inline constexpr std::uint32_t k_checkpoint_format = 5;
 
 // The number of fields of each State struct that the format serialises. The checkpoint test
 // counts the fields of the structs themselves and fails when one gains a field: serialise the
 // new field in checkpoint.cpp, update the count here and bump k_checkpoint_format.
 inline constexpr std::size_t k_state_fields = 21;
-inline constexpr std::size_t k_block_state_fields = 11;
+inline constexpr std::size_t k_block_state_fields = 12;
 inline constexpr std::size_t k_muscle_state_fields = 5;      // material::Mat156::State
 inline constexpr std::size_t k_activation_state_fields = 3;  // material::ActivationState
 inline constexpr std::size_t k_energies_fields = 10;

@@ -14,6 +14,7 @@
 
 #include "element/truss_muscle.hpp"
 #include "output/derived.hpp"
+#include "solver/element_dispatch.hpp"
 
 namespace myodyn::output {
 
@@ -225,6 +226,7 @@ struct VtuEncoder::Layout {
     const Model& m;
     StaticArrays fixed;
     bool trusses = false, muscles = false;  // the model has trusses / *MAT_156 trusses
+    bool hourglass = false;                 // the model has blocks with hourglass control (hex8 ELFORM 1)
     std::vector<ArraySpec> arrays;
     std::vector<double> f64;           // TimeValue (1), displacement, velocity, contact_force (n_nodes x 3 each)
     std::vector<float> f32;            // cell arrays (n_elements x components each), in file order
@@ -248,6 +250,7 @@ VtuEncoder::Layout::Layout(const Model& model) : m(model), fixed(static_arrays(m
     for (const ElementBlock& blk : m.blocks) {
         trusses = trusses || blk.type == ElementType::truss;
         muscles = muscles || is_muscle_block(m, blk);
+        hourglass = hourglass || solver::has_hourglass_control(m, blk);
     }
     const std::size_t n3 = 3 * us(m.n_nodes()), ne = us(m.n_elements());
     // In file order: field data, point data, cell data, points, cells.
@@ -265,12 +268,13 @@ VtuEncoder::Layout::Layout(const Model& model) : m(model), fixed(static_arrays(m
     if (muscles)
         for (const char* name : {"activation", "fibre_stretch", "fibre_force"})
             add_state_array("CellData", name, "Float32", 1, ne * sizeof(float));
+    if (hourglass) add_state_array("CellData", "hourglass_energy_density", "Float32", 1, ne * sizeof(float));
     add_state_array("Points", "points", "Float64", 3, n3 * sizeof(double));
     arrays.push_back({"Cells", "connectivity", "Int64", 1, &fixed.connectivity});
     arrays.push_back({"Cells", "offsets", "Int64", 1, &fixed.offsets});
     arrays.push_back({"Cells", "types", "UInt8", 1, &fixed.types});
     f64.assign(1 + 3 * n3, 0.0);
-    f32.assign((8 + (trusses ? 2 : 0) + (muscles ? 3 : 0)) * ne, 0.0f);
+    f32.assign((8 + (trusses ? 2 : 0) + (muscles ? 3 : 0) + (hourglass ? 1 : 0)) * ne, 0.0f);
     block_size.assign(block_array.size(), 0);
     staging.resize(block_array.size() * k_block_capacity);
     meta_at.assign(arrays.size(), 0);
@@ -338,6 +342,7 @@ void VtuEncoder::Layout::fill_cells(const State& s) {
     float* act = trusses ? axial + ne : force;
     float* stretch = act + ne;
     float* fibre = stretch + ne;
+    float* hg_density = muscles ? fibre + ne : act;
     std::size_t first = 0;
     for (std::size_t b = 0; b < m.blocks.size(); ++b) {
         const ElementBlock& blk = m.blocks[b];
@@ -345,6 +350,8 @@ void VtuEncoder::Layout::fill_cells(const State& s) {
         const bool truss = blk.type == ElementType::truss;
         const real_t area = truss ? m.sections[us(m.parts[us(blk.part)].section)].area : 0;
         const bool muscle = truss && bs.muscle.size() == k_muscle_fields * us(blk.n_elements);
+        const real_t* hg_energy =
+            bs.hourglass_energy.size() == us(blk.n_elements) ? bs.hourglass_energy.data() : nullptr;
         const std::ptrdiff_t n = blk.n_elements;
 #pragma omp parallel for schedule(static) if (n > k_parallel_elements)
         for (std::ptrdiff_t ie = 0; ie < n; ++ie) {
@@ -379,6 +386,11 @@ void VtuEncoder::Layout::fill_cells(const State& s) {
                 act[i] = mu ? static_cast<float>(mu[1]) : 0.0f;
                 stretch[i] = mu && bs.reference[e] > 0 ? static_cast<float>(mu[0] / bs.reference[e]) : 0.0f;
                 fibre[i] = mu ? static_cast<float>(mu[7]) : 0.0f;
+            }
+            if (hourglass) {
+                // Hourglass work since t = 0 per reference volume (0 for elements without hourglass control).
+                hg_density[i] =
+                    hg_energy && bs.reference[e] > 0 ? static_cast<float>(hg_energy[e] / bs.reference[e]) : 0.0f;
             }
         }
         first += us(blk.n_elements);

@@ -5,8 +5,9 @@
 // (Float32, as LS-DYNA's d3plot): part_id and element_id (Int64), von_mises, pressure, stress
 // (6 components xx yy zz xy yz zx, global frame: ParaView's symmetric-tensor order); models with
 // trusses add axial_force and axial_stress (0 for solids), models with *MAT_156 trusses activation,
-// fibre_stretch (L / L0) and fibre_force (0 elsewhere). A truss's stress tensor is its axial
-// stress along its current direction, s n (x) n. Points (Float64) are the current coordinates.
+// fibre_stretch (L / L0) and fibre_force (0 elsewhere), models with hex8 ELFORM 1 blocks (hourglass
+// control) hourglass_energy_density (hourglass work since t = 0 per reference volume, 0 for other
+// elements). A truss's stress tensor is its axial stress along its current direction, s n (x) n. Points (Float64) are the current coordinates.
 // Trusses are VTK_LINE (3), 4-node tets VTK_TETRA (10), hexahedra, wedges and pyramids 12, 13, 14.
 #pragma once
 

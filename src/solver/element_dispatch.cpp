@@ -89,6 +89,7 @@ void initialise_hex_block(const Model& m, const ElementBlock& blk, BlockState& b
     bs.stress.assign(6 * ne, 0);
     bs.bulk_q.assign(ne, 0);
     if (elform == 2) bs.point_stress.assign(48 * ne, 0);
+    if (has_hourglass_control(m, blk)) bs.hourglass_energy.assign(ne, 0);  // per-element work, for output
     const Part& part = m.parts[us(blk.part)];
     if (std::holds_alternative<ElasticMaterial>(law)) {
         const element::HourglassControl hg{part.hourglass_ihq, part.hourglass_qm};
@@ -101,6 +102,12 @@ void initialise_hex_block(const Model& m, const ElementBlock& blk, BlockState& b
 }
 
 }  // namespace
+
+bool has_hourglass_control(const Model& m, const ElementBlock& b) {
+    if (b.type != ElementType::hex8 || elform_of(m, b) != 1) return false;
+    const MaterialLaw& law = law_of(m, b);
+    return !std::holds_alternative<RigidMaterial>(law) && !std::holds_alternative<MuscleMaterial>(law);
+}
 
 real_t material_density(const MaterialLaw& law) {
     return std::visit(Overloaded{[](const ElasticMaterial& x) { return x.density; },
@@ -288,7 +295,8 @@ element::RangeResult compute_task_forces(const Model& m, State& s, Workspace& ws
     const int elform = elform_of(m, b);
     if (b.type == ElementType::hex8) {
         const element::HexArrays arr{m.x0.data(), bs.hourglass.empty() ? nullptr : bs.hourglass.data(),
-                                     bs.point_stress.empty() ? nullptr : bs.point_stress.data()};
+                                     bs.point_stress.empty() ? nullptr : bs.point_stress.data(),
+                                     bs.hourglass_energy.empty() ? nullptr : bs.hourglass_energy.data()};
         const element::HourglassControl hg{part.hourglass_ihq, part.hourglass_qm};
         return std::visit(
             Overloaded{[&](const ElasticMaterial& e) {

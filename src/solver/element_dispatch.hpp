@@ -11,6 +11,11 @@
 
 namespace myodyn::solver {
 
+// Whether a block's kernel does hourglass work: hex8 (and degenerate) ELFORM 1 of a deformable part,
+// whatever its IHQ and QM. Exactly these blocks keep BlockState::hourglass_energy and get the VTU
+// cell array hourglass_energy_density.
+bool has_hourglass_control(const Model& m, const ElementBlock& b);
+
 // Density used for the lumped mass of a law (for *MAT_156: RO/SNO).
 real_t material_density(const MaterialLaw& law);
 

@@ -15,6 +15,7 @@
 #include <unistd.h>
 
 #include "support/decks.hpp"
+#include "unit/output/hourglass_decks.hpp"
 #include "unit/output/output_decks.hpp"
 
 namespace myodyn::verification {
@@ -73,13 +74,15 @@ bool wait_for_rows(Child& c, const std::string& dir, std::size_t rows) {
 }
 
 // A deck of some thousands of cycles: 40 mm beam + chain, histories every 0.2 ms.
-std::string long_deck(const std::string& dir, double end_time, const std::string& title = "restart deck") {
+std::string long_deck(const std::string& dir, double end_time, const std::string& title = "restart deck",
+                      const std::string& extra = "") {
     test::OutputDeck d;
     d.nx = 8;
     d.n_truss = 8;
     d.end_time = end_time;
     d.dt_out = 0.2;
     d.title = title;
+    d.extra = extra;
     const std::string path = dir + "/deck.k";
     test::write_file(path, test::output_deck(d));
     return path;
@@ -96,9 +99,9 @@ std::string without_clock_lines(const std::string& path) {
     return out;
 }
 
-TEST(OutputRestart, InterruptedAndRestartedRunEqualsUninterrupted) {
-    const std::string base = test::temp_dir("output_restart");
-    const std::string deck = long_deck(base, 16.0);
+// Runs `deck` uninterrupted into base/full, and into base/part interrupted by SIGTERM and then
+// restarted: every result file must be the same (VTU states every 2 ms of the 16 ms).
+void expect_restart_equals_uninterrupted(const std::string& base, const std::string& deck) {
     const std::string full = base + "/full", part = base + "/part";
     const std::vector<std::string> common = {"--threads", "1", "--vtu-every", "2", "--checkpoint-every", "3", "-q"};
     std::vector<std::string> args = {"run", deck, "-o", full};
@@ -139,6 +142,33 @@ TEST(OutputRestart, InterruptedAndRestartedRunEqualsUninterrupted) {
         return csv.rows.back();
     };
     EXPECT_EQ(last(part), last(full));
+}
+
+TEST(OutputRestart, InterruptedAndRestartedRunEqualsUninterrupted) {
+    const std::string base = test::temp_dir("output_restart");
+    expect_restart_equals_uninterrupted(base, long_deck(base, 16.0));
+}
+
+// The same with a steel hex block with hourglass control (part 3, ELFORM 1, IHQ 5) next to the
+// beam: the checkpoint carries the per-element hourglass energies, so the VTU states'
+// hourglass_energy_density after the restart equal the uninterrupted run's (they would restart
+// from 0 otherwise), and glstat's hourglass energy is not zero.
+TEST(OutputRestart, HexBlockWithHourglassControlRestartsBitForBit) {
+    const std::string base = test::temp_dir("output_restart_hourglass");
+    test::HexBlock hex;
+    hex.nx = hex.ny = hex.nz = 3;
+    hex.size = 10;
+    hex.origin = {0, 50, 0};
+    hex.pid = 3;
+    hex.node_offset = hex.element_offset = 5000;
+    hex.ihq = 5;
+    hex.material = "*MAT_ELASTIC\n{0},7.85e-6,210.0,0.3\n";
+    const std::string deck = long_deck(base, 16.0, "restart deck with hexahedra", test::hex_block_cards(hex));
+    expect_restart_equals_uninterrupted(base, deck);
+    const auto glstat = test::read_csv(base + "/full/glstat.csv");
+    EXPECT_GT(glstat.rows.back()[glstat.column("hourglass")], 0);
+    const std::string vtu = test::read_file(base + "/part/states/state_00008.vtu");
+    EXPECT_NE(vtu.find("Name=\"hourglass_energy_density\""), std::string::npos);
 }
 
 TEST(OutputRestart, CheckpointOfAnotherDeckIsRefused) {

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "support/decks.hpp"
+#include "unit/output/hourglass_decks.hpp"
 #include "unit/output/output_decks.hpp"
 
 namespace myodyn::verification {
@@ -87,6 +88,9 @@ TEST(OutputVtu, MeshioReadsEveryStateAndAgreesWithNodout) {
         EXPECT_EQ(st["point_fields"], nlohmann::json({"acceleration", "contact_force", "displacement", "node_id", "velocity"}));
         for (const char* f : {"part_id", "element_id", "von_mises", "pressure", "stress", "axial_force"})
             EXPECT_NE(std::find(st["cell_fields"].begin(), st["cell_fields"].end(), f), st["cell_fields"].end()) << f;
+        // Tets and trusses only: no hourglass control, no hourglass array.
+        EXPECT_EQ(std::find(st["cell_fields"].begin(), st["cell_fields"].end(), "hourglass_energy_density"),
+                  st["cell_fields"].end());
         std::map<long, std::size_t> index;
         for (std::size_t i = 0; i < st["node_id"].size(); ++i) index[st["node_id"][i].get<long>()] = i;
         const double t = st["time"];
@@ -132,6 +136,80 @@ TEST(OutputVtu, MeshioReadsEveryStateAndAgreesWithNodout) {
     double umax = 0;
     for (const auto& u : last["point"]["displacement"]) umax = std::max(umax, std::fabs(u[2].get<double>()));
     EXPECT_GT(umax, 1e-3);
+}
+
+// The output deck plus a steel hex block (part 3, ELFORM 1, IHQ 4; 3 x 3 x 3 cubes of 10 mm at
+// y = 50) standing on its fixed base and hit by its own initial velocity: meshio reads
+// hourglass_energy_density for every state; in the last one the hexahedra carry exactly the
+// in-memory run's per-element hourglass energy over the reference volume (rounded to float), tets
+// and lines 0, and the element energies add up to glstat.csv's hourglass energy.
+TEST(OutputVtu, HourglassEnergyDensityOfAHexBlock) {
+    if (!meshio_available()) GTEST_SKIP() << "python3-meshio is not installed";
+    const std::string dir = test::temp_dir("output_vtu_hourglass");
+    test::HexBlock hex;
+    hex.nx = hex.ny = hex.nz = 3;
+    hex.size = 10;
+    hex.origin = {0, 50, 0};
+    hex.pid = 3;
+    hex.node_offset = hex.element_offset = 5000;
+    hex.ihq = 4;
+    hex.material = "*MAT_ELASTIC\n{0},7.85e-6,210.0,0.3\n";
+    test::OutputDeck d;
+    d.extra = test::hex_block_cards(hex) + "*DATABASE_BINARY_D3PLOT\n0.01\n";
+    const std::string deck = test::output_deck(d);
+    test::write_file(dir + "/deck.k", deck);
+    const auto r = test::run_cli({"run", dir + "/deck.k", "-o", dir + "/out", "--threads", "1", "-q"});
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    test::write_file(dir + "/read.py", k_reader);
+    int status = -1;
+    const std::string json = run_command(fmt::format("{} {}/read.py {}/out/states.pvd", k_python, dir, dir), &status);
+    ASSERT_EQ(status, 0) << json;
+    const auto states = nlohmann::json::parse(json);
+    ASSERT_EQ(states.size(), 6u);  // t = 0, 0.01, ..., 0.05
+    for (const auto& st : states) {
+        EXPECT_EQ(st["cells"]["hexahedron"], 27);
+        EXPECT_NE(std::find(st["cell_fields"].begin(), st["cell_fields"].end(), "hourglass_energy_density"),
+                  st["cell_fields"].end());
+    }
+    // The same run in memory (one thread, as the CLI's): the same bits.
+    const Model m = test::compile_text(deck);
+    solver::RunOptions opt;
+    opt.threads = 1;
+    const auto rec = test::run_model(m, opt);
+    ASSERT_EQ(rec.result.status, solver::RunStatus::normal);
+    const State& s = rec.state;
+    const auto glstat = test::read_csv(dir + "/out/glstat.csv");
+    EXPECT_EQ(glstat.rows.back()[glstat.column("hourglass")], s.energy.hourglass);  // shortest round-trip doubles
+    EXPECT_GT(s.energy.hourglass, 0);
+    ASSERT_EQ(m.blocks.size(), 3u);
+    ASSERT_EQ(m.blocks[2].type, ElementType::hex8);
+    const BlockState& bs = s.blocks[2];
+    ASSERT_EQ(bs.hourglass_energy.size(), 27u);
+    ASSERT_TRUE(s.blocks[0].hourglass_energy.empty() && s.blocks[1].hourglass_energy.empty());
+    double sum = 0;
+    for (real_t e : bs.hourglass_energy) sum += e;
+    // The same increments, added per element and then over the elements instead of per task and
+    // cycle: round-off only (~1e-15 here), 1e-12 would show a lost or doubled increment.
+    EXPECT_NEAR(sum, s.energy.hourglass, 1e-12 * s.energy.hourglass);
+
+    // meshio groups the cells by type: tetra, line, hexahedron (block order within each).
+    const auto& last = states.back();
+    EXPECT_EQ(last["time"].get<double>(), s.time);
+    const auto& cells = last["cell"]["hourglass_energy_density"];
+    ASSERT_EQ(cells.size(), 3u);
+    for (const auto& v : cells[0]) EXPECT_EQ(v.get<double>(), 0.0);  // tets
+    for (const auto& v : cells[1]) EXPECT_EQ(v.get<double>(), 0.0);  // trusses
+    ASSERT_EQ(cells[2].size(), 27u);
+    double from_vtu = 0;
+    for (std::size_t e = 0; e < 27; ++e) {
+        EXPECT_EQ(last["cell"]["element_id"][2][e].get<long>(), 5001 + static_cast<long>(e));
+        // Computed in double, then rounded to float: exactly.
+        EXPECT_EQ(cells[2][e].get<double>(), as_float(bs.hourglass_energy[e] / bs.reference[e])) << e;
+        from_vtu += cells[2][e].get<double>() * bs.reference[e];
+    }
+    // Float32 cells: each value within 2^-24 of the double, so the sum of these non-negative
+    // energies within 6e-8 of glstat's; 1e-6 leaves room and still catches a wrong volume or element.
+    EXPECT_NEAR(from_vtu, glstat.rows.back()[glstat.column("hourglass")], 1e-6 * s.energy.hourglass);
 }
 
 TEST(OutputVtu, PvbatchRendersAState) {
