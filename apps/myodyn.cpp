@@ -128,6 +128,7 @@ struct RunRequest {
     std::string restart;          // --restart FILE
     bool quiet = false;
     myodyn::id_t case_id = 0;     // --case N: *CASE_BEGIN_N blocks to read (0: none)
+    std::string muscle_damping = "implicit";  // --muscle-damping implicit|explicit
 };
 
 // Every file writer of a run, in the order they see a cycle.
@@ -238,7 +239,9 @@ Outcome execute_run(const Model& m, State& state, Workspace& ws, RunOutputs& out
 int run_command(RunRequest rq) {
     io::ReadOptions read_options;
     read_options.case_id = rq.case_id;
-    const io::CompileResult r = io::compile_deck(io::read_deck(rq.deck, read_options));
+    io::CompileResult r = io::compile_deck(io::read_deck(rq.deck, read_options));
+    r.model.control.muscle_damping =
+        rq.muscle_damping == "explicit" ? MuscleDampingScheme::explicit_ : MuscleDampingScheme::implicit;
     if (!r.unsupported.empty()) {
         fmt::print(stderr, "myodyn: {}: refusing to run a deck with unsupported keywords\n", rq.deck);
         print_unsupported(r.unsupported);
@@ -326,6 +329,9 @@ int main(int argc, char** argv) {
     run->add_option("deck", rq.deck, "LS-DYNA keyword deck (.k)")->required();
     CLI::Option* out_opt = run->add_option("-o,--output", rq.dir, "output folder (default: out; with --restart: the checkpoint's folder)");
     run->add_option("--threads", rq.threads, "OpenMP threads (default: all)")->check(CLI::PositiveNumber);
+    run->add_option("--muscle-damping", rq.muscle_damping,
+                    "*MAT_156 dampers: implicit (default, stable for any step) or explicit (as LS-DYNA)")
+        ->check(CLI::IsMember({"implicit", "explicit"}));
     run->add_option("--case", rq.case_id, "run the keywords of *CASE_BEGIN_N .. *CASE_END_N (default: none)");
     run->add_option("--end-time", rq.end_time, "override *CONTROL_TERMINATION ENDTIM")->check(CLI::PositiveNumber);
     run->add_option("--vtu-every", rq.vtu_every,

@@ -163,6 +163,11 @@ struct NodalLoad {
     real_t scale = 1;
 };
 
+// How the dampers of the *MAT_156 trusses (force-velocity curve, DMP) enter the step:
+// implicit = backward Euler in the velocity update (solver/muscle_damping.hpp, the default),
+// explicit = at v(n-1/2) like every other force (LS-DYNA's scheme; `myodyn run --muscle-damping explicit`).
+enum class MuscleDampingScheme : unsigned char { implicit, explicit_ };
+
 struct ControlSettings {
     real_t end_time = 0;             // *CONTROL_TERMINATION ENDTIM
     std::int64_t end_cycle = 0;      // ENDCYC (0 = none)
@@ -173,6 +178,7 @@ struct ControlSettings {
     index_t dt_max_curve = k_no_index;  // LCTM
     real_t bulk_q1 = 1.5;            // *CONTROL_BULK_VISCOSITY Q1 (quadratic)
     real_t bulk_q2 = 0.06;           // Q2 (linear)
+    MuscleDampingScheme muscle_damping = MuscleDampingScheme::implicit;
     // *CONTROL_UNITS LENGTH TIME MASS TEMP as written (e.g. "mm" "ms" "kg"); empty without the
     // card. Names only: nothing is converted; the output labels axes with them.
     std::string unit_length, unit_time, unit_mass, unit_temperature;

@@ -13,7 +13,7 @@
 
 namespace myodyn {
 
-namespace solver { class FunctionDrives; }  // solver/function_drives.hpp
+namespace solver { class FunctionDrives; class MuscleDamping; }  // solver/function_drives.hpp, muscle_damping.hpp
 
 struct Energies {
     real_t kinetic = 0;
@@ -122,6 +122,7 @@ struct Workspace {
     std::vector<real_t> corner_mass;     // (n_corners) added mass per corner (mass scaling)
     std::vector<std::optional<material::Mat156>> muscle_laws;  // (n_blocks) runtime *MAT_156 laws
     std::shared_ptr<solver::FunctionDrives> function_drives;  // curve functions evaluated once per cycle (ALM)
+    std::shared_ptr<solver::MuscleDamping> muscle_damping;    // implicit *MAT_156 dampers; null without
     rigid::RigidWorkspace rigid;         // rigid-body load gather
     contact::ContactWorkspace contact;   // contact search grids and narrow-phase results
     contact::RigidWallWorkspace walls;   // rigid-wall scratch

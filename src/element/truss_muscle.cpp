@@ -91,8 +91,11 @@ RangeResult truss_muscle_forces(const ElementBlock& block, const material::Mat15
         // impact's step 3300 times smaller (docs/materials/mat156.md, "Step activation").
         // truss_critical_time_step(k, c, 4 mu), mu = m1 m2/S, S = m1 + m2, multiplied by S/S so
         // that one division remains: dt = 4 m1 m2/(sqrt(4 k m1 m2 S + (c S)^2) + c S).
+        // An implicit damper (solver/muscle_damping.hpp) does not limit the step.
         const real_t m1 = mi.node_mass[n1], m2 = mi.node_mass[n2];
-        const real_t linear_damping = area * law.params.dmp * inv_l;
+        const bool implicit = mi.implicit != nullptr && mi.implicit[ue] != 0;
+        if (mi.damping_tangent != nullptr) mi.damping_tangent[ue] = res.damping;
+        const real_t linear_damping = implicit ? 0.0 : area * law.params.dmp * inv_l;
         const real_t sum_m = m1 + m2, four_m1m2 = 4 * m1 * m2, c_sum = linear_damping * sum_m;
         elem_dt[ue] = four_m1m2 / (std::sqrt(four_m1m2 * res.stiffness * sum_m + c_sum * c_sum) + c_sum);
         r.dt_min = std::min(r.dt_min, elem_dt[ue]);

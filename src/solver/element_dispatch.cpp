@@ -11,6 +11,7 @@
 #include "element/tet4_nodal_pressure.hpp"
 #include "element/truss.hpp"
 #include "element/truss_muscle.hpp"
+#include "solver/muscle_damping.hpp"
 #include "material/elastic.hpp"
 #include "solver/function_drives.hpp"
 
@@ -287,7 +288,8 @@ element::RangeResult compute_task_forces(const Model& m, State& s, Workspace& ws
         const real_t area = m.sections[us(part.section)].area;
         if (const auto* e = std::get_if<ElasticMaterial>(&law))
             return element::truss_elastic_forces(b, e->young, e->density, area, bs, step, t.first, t.last, corner, dt);
-        const element::MuscleStepInput mi{s.mass.data(), s.time};
+        element::MuscleStepInput mi{s.mass.data(), s.time};
+        if (ws.muscle_damping) ws.muscle_damping->bind(t.block, mi);
         return element::truss_muscle_forces(b, *ws.muscle_laws[us(t.block)], area, bs, bs.muscle_state, step, mi,
                                             t.first, t.last, corner, dt);
     }

@@ -13,6 +13,7 @@
 #include "rigid/rigid_body.hpp"
 #include "solver/element_dispatch.hpp"
 #include "solver/function_drives.hpp"
+#include "solver/muscle_damping.hpp"
 #include "solver/prescribed_motion.hpp"
 
 namespace myodyn::solver {
@@ -344,6 +345,7 @@ void prepare_workspace(const Model& m, Workspace& ws) {
     ws.f_ext_new.assign(3 * n, 0);
     ws.node_partial.assign(n / us(k_node_chunk) + 1, 0);
     prepare_runtime_laws(m, ws);
+    ws.muscle_damping = MuscleDamping::create(m, ws);
     if (!m.rigid.empty()) rigid::prepare_rigid_workspace(m.rigid, ws.rigid);
     if (!m.contact.empty()) contact::prepare_contact_workspace(m.contact, m.x0, ws.contact);
     if (!m.rigid_walls.empty()) contact::prepare_rigid_wall_workspace(m.rigid_walls, ws.walls);
@@ -394,6 +396,7 @@ void initialise(const Model& m, State& s, Workspace& ws) {
                          "no deformable element limits the time step (every part is rigid): give the step as DTINIT");
     s.dt_first = s.dt;
     s.dt_prev = 0;
+    if (ws.muscle_damping) ws.muscle_damping->apply(m, s, ws);  // dampers at the end velocity of the first update
     s.energy.kinetic = kinetic_energy(m, s, ws);
     s.energy.initial_total = s.energy.kinetic;  // internal energy is zero in the reference state
     update_energy_totals(m, s, ws);
@@ -462,6 +465,9 @@ void advance_one_cycle(const Model& m, State& s, Workspace& ws) {
             locate_smallest_dt(m, s, ws);
         }
     }
+
+    // implicit muscle dampers: a(n+1), f_int and the reactions with the dampers at v(n+3/2)
+    if (ws.muscle_damping && s.diag.failure == Failure::none) ws.muscle_damping->apply(m, s, ws);
 
     // record: energies at t(n+1)
     update_energy_totals(m, s, ws);

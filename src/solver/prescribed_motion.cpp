@@ -6,8 +6,6 @@ namespace {
 
 std::size_t us(index_t i) { return static_cast<std::size_t>(i); }
 
-bool active(const PrescribedMotion& p, real_t t) { return t >= p.birth && t <= p.death; }
-
 real_t curve_value(const Model& m, const PrescribedMotion& p, real_t t) {
     return p.scale * m.curves[us(p.curve)].evaluate(t);
 }
@@ -30,11 +28,26 @@ real_t prescribed_acceleration(const Model& m, const PrescribedMotion& p, real_t
 
 }  // namespace
 
+bool prescribed_active(const PrescribedMotion& p, real_t t) { return t >= p.birth && t <= p.death; }
+
+bool next_prescribed_velocity(const Model& m, const PrescribedMotion& p, real_t t, real_t dt, real_t& v) {
+    if (!prescribed_active(p, t + 0.5 * dt)) return false;
+    if (p.kind == MotionKind::velocity) {
+        v = curve_value(m, p, t + 0.5 * dt);
+        return true;
+    }
+    if (p.kind == MotionKind::displacement && dt > 0) {
+        v = (curve_value(m, p, t + dt) - curve_value(m, p, t)) / dt;
+        return true;
+    }
+    return false;
+}
+
 void apply_prescribed_velocities(const Model& m, State& s, real_t dt) {
     const real_t t0 = s.time, t1 = s.time + dt, t_mid = s.time + 0.5 * dt;
     real_t work = 0;
     for (const PrescribedMotion& p : m.prescribed_motions) {
-        if (!active(p, t_mid)) continue;
+        if (!prescribed_active(p, t_mid)) continue;
         const std::size_t k = 3 * us(p.node) + us(p.dof);
         if (p.kind == MotionKind::velocity) s.v[k] = curve_value(m, p, t_mid);
         else if (p.kind == MotionKind::displacement && dt > 0)
@@ -49,7 +62,7 @@ void apply_prescribed_reactions(const Model& m, State& s, real_t dt) {
     const bool contact = !s.f_contact.empty();
     real_t work = 0;
     for (const PrescribedMotion& p : m.prescribed_motions) {
-        if (!active(p, t)) continue;
+        if (!prescribed_active(p, t)) continue;
         const std::size_t k = 3 * us(p.node) + us(p.dof);
         const real_t a = prescribed_acceleration(m, p, t, dt);
         const real_t f = s.f_ext[k] - s.f_int[k] + (contact ? s.f_contact[k] : 0.0);

@@ -30,4 +30,10 @@ void apply_prescribed_velocities(const Model& m, State& s, real_t dt);
 // prescribed accelerations, reactions, and the second half of the motion's work.
 void apply_prescribed_reactions(const Model& m, State& s, real_t dt);
 
+// The velocity apply_prescribed_velocities will give dof p at the next step of length dt from
+// t = s.time, if p drives it then (VAD 0, 2); false for VAD 1 (its acceleration is s.a) and for
+// an inactive motion. Used by the implicit muscle dampers (solver/muscle_damping.hpp).
+bool next_prescribed_velocity(const Model& m, const PrescribedMotion& p, real_t t, real_t dt, real_t& v);
+bool prescribed_active(const PrescribedMotion& p, real_t t);
+
 }  // namespace myodyn::solver

@@ -35,11 +35,11 @@ struct BicepsStudyOptions {
     // stiffness k = m (v0^2 - v^2) / d_ref^2 of the linear spring that absorbs the same energy
     // over the same indentation. Compares the runs at equal deformation.
     real_t reference_indentation = 5.0;  // mm
-    // TSSFAC of the impact runs. The fibres' force-velocity term is a stiff damper integrated
-    // explicitly; its energy error falls as dt^2 (measured on the a = 0.2 deck over the activation
-    // rise: 0.0159, 0.0039, 0.0010 J at TSSFAC 0.9, 0.45, 0.225), so the impact runs take half
-    // LS-DYNA's default step to keep the balance of the active runs within a few per cent.
-    real_t impact_time_step_scale = 0.45;
+    // TSSFAC of the impact runs: LS-DYNA's default. With the fibres' dampers integrated
+    // implicitly (solver/muscle_damping.hpp) the active runs balance within ~1e-6; with explicit
+    // dampers the energy error grew as dt^2 (0.0159, 0.0039, 0.0010 J at TSSFAC 0.9, 0.45, 0.225 on
+    // the a = 0.2 deck), which is why this was 0.45 before.
+    real_t impact_time_step_scale = 0.9;
     int jobs = 2;                   // cases run in parallel, one thread each
     bool shortening = true, lengthening = true, impact = true;
     // Rigid plate under the muscle (*RIGIDWALL_PLANAR, friction 0.3), 0.5 mm below it: the ball

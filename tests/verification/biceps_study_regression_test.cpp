@@ -125,11 +125,17 @@ TEST(BicepsStudyRegression, CoarseStudyMatchesTheReferenceAndThePapersTrends) {
                 EXPECT_GT(normal[i]->peak_displacement, normal[i - 1]->peak_displacement) << normal[i]->name;
         }
     }
-    // The energy bound for the isometric impact, at every activation level: the balance
-    // within 3 % (the fibres' explicit force-velocity damper is the error; TSSFAC 0.45 there).
+    // Energy balance. Shortening and impact (PIS > 0): the fibres' dampers are implicit
+    // (solver/muscle_damping.hpp) and the runs balance within 6e-6 (measured, TSSFAC 0.9); 1e-4
+    // leaves room for round-off changes of the trajectories, and is 30 to 300 times below the
+    // 0.3-5.8 % the explicit dampers gave on the same runs. The unactivated shortening run does
+    // not move: its ratio is round-off over an energy of ~0 and is not bounded. Lengthening
+    // (PIS < 0, the force-velocity term a source, kept explicit): the 3 %.
     for (const auto& r : results) {
-        if (r.kind == "impact") {
+        if (r.kind == "lengthening") {
             EXPECT_LT(r.energy_error, 0.03) << r.name;
+        } else if (r.activation > 0) {
+            EXPECT_LT(r.energy_error, 1e-4) << r.name;
         }
     }
     // Without activation the free end does not move (no gravity in the study).
