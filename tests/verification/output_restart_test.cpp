@@ -155,14 +155,7 @@ TEST(OutputRestart, InterruptedAndRestartedRunEqualsUninterrupted) {
 // from 0 otherwise), and glstat's hourglass energy is not zero.
 TEST(OutputRestart, HexBlockWithHourglassControlRestartsBitForBit) {
     const std::string base = test::temp_dir("output_restart_hourglass");
-    test::HexBlock hex;
-    hex.nx = hex.ny = hex.nz = 3;
-    hex.size = 10;
-    hex.origin = {0, 50, 0};
-    hex.pid = 3;
-    hex.node_offset = hex.element_offset = 5000;
-    hex.ihq = 5;
-    hex.material = "*MAT_ELASTIC\n{0},7.85e-6,210.0,0.3\n";
+    const test::HexBlock hex = test::steel_block_beside_the_beam(5);
     const std::string deck = long_deck(base, 16.0, "restart deck with hexahedra", test::hex_block_cards(hex));
     expect_restart_equals_uninterrupted(base, deck);
     const auto glstat = test::read_csv(base + "/full/glstat.csv");

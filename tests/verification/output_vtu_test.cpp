@@ -61,19 +61,25 @@ bool meshio_available() {
     return status == 0;
 }
 
-TEST(OutputVtu, MeshioReadsEveryStateAndAgreesWithNodout) {
-    if (!meshio_available()) GTEST_SKIP() << "python3-meshio is not installed";
-    const std::string dir = test::temp_dir("output_vtu");
-    test::OutputDeck d;
-    d.extra = "*DATABASE_BINARY_D3PLOT\n0.005\n";  // the state interval of the deck
-    test::write_file(dir + "/deck.k", test::output_deck(d));
+// Runs `deck` in dir/out on one thread and reads every state of its states.pvd with meshio.
+void run_and_read_states(const std::string& dir, const std::string& deck, nlohmann::json& states) {
+    test::write_file(dir + "/deck.k", deck);
     const auto r = test::run_cli({"run", dir + "/deck.k", "-o", dir + "/out", "--threads", "1", "-q"});
     ASSERT_EQ(r.exit_code, 0) << r.output;
     test::write_file(dir + "/read.py", k_reader);
     int status = -1;
     const std::string json = run_command(fmt::format("{} {}/read.py {}/out/states.pvd", k_python, dir, dir), &status);
     ASSERT_EQ(status, 0) << json;
-    const auto states = nlohmann::json::parse(json);
+    states = nlohmann::json::parse(json);
+}
+
+TEST(OutputVtu, MeshioReadsEveryStateAndAgreesWithNodout) {
+    if (!meshio_available()) GTEST_SKIP() << "python3-meshio is not installed";
+    const std::string dir = test::temp_dir("output_vtu");
+    test::OutputDeck d;
+    d.extra = "*DATABASE_BINARY_D3PLOT\n0.005\n";  // the state interval of the deck
+    nlohmann::json states;
+    ASSERT_NO_FATAL_FAILURE(run_and_read_states(dir, test::output_deck(d), states));
     ASSERT_EQ(states.size(), 11u);  // t = 0, 0.005, ..., 0.05
 
     const auto nodout = test::read_csv(dir + "/out/nodout.csv");
@@ -146,25 +152,12 @@ TEST(OutputVtu, MeshioReadsEveryStateAndAgreesWithNodout) {
 TEST(OutputVtu, HourglassEnergyDensityOfAHexBlock) {
     if (!meshio_available()) GTEST_SKIP() << "python3-meshio is not installed";
     const std::string dir = test::temp_dir("output_vtu_hourglass");
-    test::HexBlock hex;
-    hex.nx = hex.ny = hex.nz = 3;
-    hex.size = 10;
-    hex.origin = {0, 50, 0};
-    hex.pid = 3;
-    hex.node_offset = hex.element_offset = 5000;
-    hex.ihq = 4;
-    hex.material = "*MAT_ELASTIC\n{0},7.85e-6,210.0,0.3\n";
+    const test::HexBlock hex = test::steel_block_beside_the_beam(4);
     test::OutputDeck d;
     d.extra = test::hex_block_cards(hex) + "*DATABASE_BINARY_D3PLOT\n0.01\n";
     const std::string deck = test::output_deck(d);
-    test::write_file(dir + "/deck.k", deck);
-    const auto r = test::run_cli({"run", dir + "/deck.k", "-o", dir + "/out", "--threads", "1", "-q"});
-    ASSERT_EQ(r.exit_code, 0) << r.output;
-    test::write_file(dir + "/read.py", k_reader);
-    int status = -1;
-    const std::string json = run_command(fmt::format("{} {}/read.py {}/out/states.pvd", k_python, dir, dir), &status);
-    ASSERT_EQ(status, 0) << json;
-    const auto states = nlohmann::json::parse(json);
+    nlohmann::json states;
+    ASSERT_NO_FATAL_FAILURE(run_and_read_states(dir, deck, states));
     ASSERT_EQ(states.size(), 6u);  // t = 0, 0.01, ..., 0.05
     for (const auto& st : states) {
         EXPECT_EQ(st["cells"]["hexahedron"], 27);

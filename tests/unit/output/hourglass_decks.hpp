@@ -32,6 +32,20 @@ struct HexBlock {
 inline const char* k_ogden_material = "*MAT_OGDEN_RUBBER\n{0},1.0e-6,0.45\n2.0e-4,-2.0e-5\n2.0,-2.0\n";
 inline const char* k_mooney_material = "*MAT_MOONEY-RIVLIN_RUBBER\n{0},1.0e-6,0.45,2.0e-4,5.0e-5\n";
 
+// The block the verification output tests put next to their deck's beam: part 3, 3 x 3 x 3
+// steel cubes of 10 mm at y = 50, ids from 5001, hourglass form ihq.
+inline HexBlock steel_block_beside_the_beam(int ihq) {
+    HexBlock hex;
+    hex.nx = hex.ny = hex.nz = 3;
+    hex.size = 10;
+    hex.origin = {0, 50, 0};
+    hex.pid = 3;
+    hex.node_offset = hex.element_offset = 5000;
+    hex.ihq = ihq;
+    hex.material = "*MAT_ELASTIC\n{0},7.85e-6,210.0,0.3\n";
+    return hex;
+}
+
 inline std::string hex_block_cards(const HexBlock& b) {
     std::string s = "*NODE\n";
     for (int k = 0; k <= b.nz; ++k)
