@@ -2,7 +2,9 @@
 // SSP all *DEFINE_CURVE tables, constant ALM), on one thread:
 //   Mat156Law      Mat156::evaluate alone (the material point: activation, cached curve look-ups)
 //   Mat156Kernel   element::truss_muscle_forces over the block (geometry, law, corner forces, dt)
-//   Mat156Cycle    a whole explicit cycle of the block (updates, gather, accelerations, dt)
+//   Mat156Cycle    a whole cycle of the block (updates, gather, accelerations, dt) with the
+//                  implicit dampers (solver/muscle_damping.hpp, the default: Newton solve per cycle)
+//   Mat156CycleExplicitDampers   the same with --muscle-damping explicit (LS-DYNA's scheme)
 // The trusses (100 fibres x 1,000 segments) stretch and shorten between cycles, so every cached
 // segment moves a little as in a run.
 // Run:   build/release/bench/bench_muscle --benchmark_counters_tabular=true
@@ -19,6 +21,7 @@
 
 #include "bench_models.hpp"
 #include "element/truss_muscle.hpp"
+#include "solver/muscle_damping.hpp"
 
 namespace {
 
@@ -30,7 +33,9 @@ struct MuscleFixture {
     Model model;
     State state;
     Workspace ws;
-    MuscleFixture() : model(bench::make_fibres(100, 1000)) {
+    explicit MuscleFixture(MuscleDampingScheme scheme = MuscleDampingScheme::implicit)
+        : model(bench::make_fibres(100, 1000)) {
+        model.control.muscle_damping = scheme;
         auto& mm = std::get<MuscleMaterial>(model.materials[0].law);
         const material::Mat156Params& p = mm.params;
         build::CurvePoints passive = build::sample_function(
@@ -101,19 +106,27 @@ void BM_Kernel(benchmark::State& st) {
     set_counter(st, f);
 }
 
-void BM_Cycle(benchmark::State& st) {
+void run_cycles(benchmark::State& st, MuscleFixture& f) {
     omp_set_num_threads(1);
-    MuscleFixture& f = fixture();
     for (auto _ : st) {
         solver::advance_one_cycle(f.model, f.state, f.ws);
         benchmark::DoNotOptimize(f.state.x.data());
     }
     set_counter(st, f);
+    if (f.ws.muscle_damping) st.counters["newton_max"] = f.ws.muscle_damping->max_iterations();
+}
+
+void BM_Cycle(benchmark::State& st) { run_cycles(st, fixture()); }
+
+void BM_CycleExplicitDampers(benchmark::State& st) {
+    static MuscleFixture f(MuscleDampingScheme::explicit_);
+    run_cycles(st, f);
 }
 
 BENCHMARK(BM_Law)->Name("Mat156Law")->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Kernel)->Name("Mat156Kernel")->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Cycle)->Name("Mat156Cycle")->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CycleExplicitDampers)->Name("Mat156CycleExplicitDampers")->UseRealTime()->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

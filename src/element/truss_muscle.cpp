@@ -94,7 +94,6 @@ RangeResult truss_muscle_forces(const ElementBlock& block, const material::Mat15
         // An implicit damper (solver/muscle_damping.hpp) does not limit the step.
         const real_t m1 = mi.node_mass[n1], m2 = mi.node_mass[n2];
         const bool implicit = mi.implicit != nullptr && mi.implicit[ue] != 0;
-        if (mi.damping_tangent != nullptr) mi.damping_tangent[ue] = res.damping;
         const real_t linear_damping = implicit ? 0.0 : area * law.params.dmp * inv_l;
         const real_t sum_m = m1 + m2, four_m1m2 = 4 * m1 * m2, c_sum = linear_damping * sum_m;
         elem_dt[ue] = four_m1m2 / (std::sqrt(four_m1m2 * res.stiffness * sum_m + c_sum * c_sum) + c_sum);

@@ -15,8 +15,7 @@ struct MuscleStepInput {
     const real_t* node_mass;  // (n_nodes) lumped nodal mass
     real_t time;              // t(n+1)
     // Implicit dampers (solver/muscle_damping.hpp), per element of the block; null: all explicit.
-    real_t* damping_tangent = nullptr;         // written: c = dF/d(dL/dt)
-    const unsigned char* implicit = nullptr;   // read: 1 = the damper is implicit (not in the step)
+    const unsigned char* implicit = nullptr;   // 1 = the damper is implicit: DMP leaves the stable step
 };
 
 // Per-element muscle output kept in BlockState (n_elements x k_muscle_fields):

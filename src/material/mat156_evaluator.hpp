@@ -58,6 +58,19 @@ public:
     Mat156::Response respond(real_t stretch, real_t strain_rate, real_t a, real_t area, real_t inv_l,
                              Mat156::State& state) const;
 
+    // The rate-dependent part of `respond` at a fixed stretch and activation, for the implicit
+    // dampers (solver/muscle_damping.hpp): F(eps_dot) = active_scale g(eps_dot inv_max_rate)
+    // + area DMP eps_dot + (terms without the rate), active_scale = A PIS a f(lambda).
+    struct RatePart {
+        real_t active_scale = 0;
+        real_t inv_max_rate = 0;  // 1/(SRM s); 0 when SRM = 0
+    };
+    RatePart rate_part(real_t stretch, real_t a, real_t area, Mat156::State& state) const;
+    // g(eps_bar) and its slope (1, 0 without an SVR curve), the cached segment updated.
+    CurveSample velocity_factor(real_t normalized_rate, index_t& segment) const {
+        return has_svr_ ? sample_curve(svr_, normalized_rate, segment) : CurveSample{1, 0};
+    }
+
 private:
     enum class Passive : unsigned char { none, curve, exponential };
     CurveView sfr_, svs_, svr_, ssp_;
@@ -71,6 +84,20 @@ private:
     real_t inv_expm1_cer_ = 0;    // SSP = 0: 1/(exp(CER) - 1)
     real_t cer_ = 0;
 };
+
+inline Mat156Evaluator::RatePart Mat156Evaluator::rate_part(real_t stretch, real_t a, real_t area,
+                                                            Mat156::State& state) const {
+    RatePart p;
+    p.inv_max_rate = inv_srm_;
+    if (has_sfr_) {
+        const real_t s = sample_curve(sfr_, sfr_on_stretch_ ? stretch : a, state.sfr_segment).value;
+        const real_t max_rate = srm_ * s;
+        p.inv_max_rate = max_rate > 0 ? 1 / max_rate : 0;
+    }
+    const real_t f = has_svs_ ? sample_curve(svs_, stretch, state.svs_segment).value : 1.0;
+    p.active_scale = area * pis_ * a * f;
+    return p;
+}
 
 inline Mat156::Response Mat156Evaluator::respond(real_t stretch, real_t strain_rate, real_t a,
                                                  real_t area, real_t inv_l,

@@ -14,10 +14,6 @@ namespace {
 
 std::size_t us(index_t i) { return static_cast<std::size_t>(i); }
 
-constexpr int k_slots_per_truss = 21;
-
-// Lower-triangle index pairs of a symmetric 3x3 block, in slot order.
-constexpr int k_lower[6][2] = {{0, 0}, {1, 0}, {1, 1}, {2, 0}, {2, 1}, {2, 2}};
 
 }  // namespace
 
@@ -51,7 +47,6 @@ void MuscleDamping::build(const Model& m, const Workspace& ws) {
         const ElementBlock& blk = m.blocks[b];
         BlockArrays& arr = blocks_[b];
         evaluators_[b].emplace(*ws.muscle_laws[b]);
-        arr.tangent.assign(us(blk.n_elements), 0);
         arr.implicit.assign(us(blk.n_elements), 0);
         const material::Mat156& law = *ws.muscle_laws[b];
         arr.area = m.sections[us(m.parts[us(blk.part)].section)].area;
@@ -95,74 +90,62 @@ void MuscleDamping::build(const Model& m, const Workspace& ws) {
             prescribed_.push_back(PrescribedDof{static_cast<index_t>(i), 3 * local[us(p.node)] + p.dof});
     }
 
-    // Pattern: the diagonal and every truss's blocks, lower triangle, values zero.
+    // Pattern of S: the diagonal and every pair of trusses sharing a node (lower triangle).
+    const std::size_t n_t = trusses_.size();
+    std::vector<std::vector<index_t>> at_node(node_of_local_.size());
+    for (std::size_t t = 0; t < n_t; ++t) {
+        at_node[us(trusses_[t].a)].push_back(static_cast<index_t>(t));
+        at_node[us(trusses_[t].b)].push_back(static_cast<index_t>(t));
+    }
+    auto sign_at = [&](index_t t, index_t node) { return trusses_[us(t)].b == node ? 1.0 : -1.0; };
     std::vector<Eigen::Triplet<real_t, int>> entries;
-    entries.reserve(us(n_dof) + trusses_.size() * k_slots_per_truss);
-    for (index_t k = 0; k < n_dof; ++k) entries.emplace_back(k, k, 0.0);
-    auto for_each_slot = [](const Truss& t, auto&& f) {
-        for (index_t node : {t.a, t.b})
-            for (const auto& ij : k_lower) f(3 * node + ij[0], 3 * node + ij[1]);
-        const index_t hi = std::max(t.a, t.b), lo = std::min(t.a, t.b);
-        for (int i = 0; i < 3; ++i)
-            for (int j = 0; j < 3; ++j) f(3 * hi + i, 3 * lo + j);
-    };
-    for (const Truss& t : trusses_) for_each_slot(t, [&](index_t r, index_t c) { entries.emplace_back(r, c, 0.0); });
-    matrix_.resize(n_dof, n_dof);
+    for (std::size_t t = 0; t < n_t; ++t) entries.emplace_back(static_cast<int>(t), static_cast<int>(t), 0.0);
+    for (std::size_t node = 0; node < at_node.size(); ++node)
+        for (std::size_t i1 = 0; i1 < at_node[node].size(); ++i1)
+            for (std::size_t i2 = i1 + 1; i2 < at_node[node].size(); ++i2) {
+                const index_t t1 = at_node[node][i1], t2 = at_node[node][i2];
+                entries.emplace_back(std::max(t1, t2), std::min(t1, t2), 0.0);
+            }
+    const int n_ti = static_cast<int>(n_t);
+    matrix_.resize(n_ti, n_ti);
     matrix_.setFromTriplets(entries.begin(), entries.end());
     matrix_.makeCompressed();
     const real_t* base = matrix_.valuePtr();
     auto slot = [&](index_t r, index_t c) { return static_cast<index_t>(&matrix_.coeffRef(r, c) - base); };
-    diagonal_slot_.resize(us(n_dof));
-    for (index_t k = 0; k < n_dof; ++k) diagonal_slot_[us(k)] = slot(k, k);
-    truss_slots_.clear();
-    truss_slots_.reserve(trusses_.size() * k_slots_per_truss);
-    for (const Truss& t : trusses_) for_each_slot(t, [&](index_t r, index_t c) { truss_slots_.push_back(slot(r, c)); });
+    diagonal_slot_.resize(n_t);
+    for (std::size_t t = 0; t < n_t; ++t) diagonal_slot_[t] = slot(static_cast<index_t>(t), static_cast<index_t>(t));
+    pairs_.clear();
+    for (std::size_t node = 0; node < at_node.size(); ++node)
+        for (std::size_t i1 = 0; i1 < at_node[node].size(); ++i1)
+            for (std::size_t i2 = i1 + 1; i2 < at_node[node].size(); ++i2) {
+                const index_t t1 = at_node[node][i1], t2 = at_node[node][i2];
+                const index_t nd = static_cast<index_t>(node);
+                pairs_.push_back(Pair{slot(std::max(t1, t2), std::min(t1, t2)), t1, t2, nd,
+                                      sign_at(t1, nd) * sign_at(t2, nd)});
+            }
 
-    // Off-diagonal slots by dof, for the elimination of known dofs.
-    std::vector<index_t> count(us(n_dof) + 1, 0);
-    const int* outer = matrix_.outerIndexPtr();
-    const int* inner = matrix_.innerIndexPtr();
-    for (index_t c = 0; c < n_dof; ++c)
-        for (int k = outer[c]; k < outer[c + 1]; ++k)
-            if (inner[k] != c) {
-                ++count[us(c) + 1];
-                ++count[us(inner[k]) + 1];
-            }
-    for (index_t k = 0; k < n_dof; ++k) count[us(k) + 1] += count[us(k)];
-    dof_slot_start_ = count;
-    dof_slots_.assign(us(count.back()), 0);
-    dof_other_.assign(us(count.back()), 0);
-    std::vector<index_t> fill(count.begin(), count.end() - 1);
-    for (index_t c = 0; c < n_dof; ++c)
-        for (int k = outer[c]; k < outer[c + 1]; ++k)
-            if (inner[k] != c) {
-                const index_t r = inner[k];
-                dof_slots_[us(fill[us(c)])] = k;
-                dof_other_[us(fill[us(c)]++)] = r;
-                dof_slots_[us(fill[us(r)])] = k;
-                dof_other_[us(fill[us(r)]++)] = c;
-            }
     for (auto* v : {&dv_, &trial_, &step_, &residual_, &mass_, &rhs0_}) v->setZero(n_dof);
-    for (auto* v : {&stretch_, &strain_rate0_, &strain_rate_, &activation_, &inv_l_, &area_, &force0_, &tangent_})
-        v->assign(trusses_.size(), 0);
+    truss_rhs_.setZero(n_ti);
+    truss_w_.setZero(n_ti);
+    for (auto* v : {&stretch_, &strain_rate0_, &strain_rate_, &inv_l_, &area_, &active_scale_, &inv_max_rate_, &g0_,
+                    &tangent_, &root_tangent_})
+        v->assign(n_t, 0);
+    segment_.assign(n_t, 0);
     known_.assign(us(n_dof), 0);
+    inv_mass_.assign(us(n_dof), 0);
     delta_.assign(us(n_dof), 0);
-    correction_.assign(trusses_.size(), 0);
-    axis_.assign(3 * trusses_.size(), 0);
+    correction_.assign(n_t, 0);
+    axis_.assign(3 * n_t, 0);
 }
 
 void MuscleDamping::bind(index_t block, element::MuscleStepInput& mi) {
     BlockArrays& arr = blocks_[us(block)];
-    if (arr.tangent.empty()) return;
-    mi.damping_tangent = arr.tangent.data();
+    if (arr.implicit.empty()) return;
     mi.implicit = arr.implicit.data();
 }
 
-void MuscleDamping::evaluate(const Model& m, const State& s, const Eigen::Matrix<real_t, Eigen::Dynamic, 1>& dv,
-                            real_t dt_mid) {
-    (void)m;
-    const std::size_t n_local = node_of_local_.size();
-    const index_t n_dof = static_cast<index_t>(3 * n_local);
+void MuscleDamping::evaluate(const Eigen::Matrix<real_t, Eigen::Dynamic, 1>& dv, real_t dt_mid) {
+    const index_t n_dof = static_cast<index_t>(3 * node_of_local_.size());
     for (index_t k = 0; k < n_dof; ++k) residual_[k] = mass_[k] * (dv[k] - rhs0_[k]);
     for (std::size_t t = 0; t < trusses_.size(); ++t) {
         const real_t* e = &axis_[3 * t];
@@ -175,18 +158,17 @@ void MuscleDamping::evaluate(const Model& m, const State& s, const Eigen::Matrix
         for (int j = 0; j < 3; ++j) rate += e[j] * (dv[3 * tr.b + j] - dv[3 * tr.a + j]);
         strain_rate_[t] = strain_rate0_[t] + rate * inv_l_[t];
         const BlockArrays& arr = blocks_[us(tr.block)];
-        real_t df = 0;
-        if (arr.velocity_curve) {
-            material::Mat156::State st = s.blocks[us(tr.block)].muscle_state[us(tr.element)];
-            const material::Mat156::Response r = evaluators_[us(tr.block)]->respond(
-                stretch_[t], strain_rate_[t], activation_[t], area_[t], inv_l_[t], st);
-            df = r.force - force0_[t];
-            tangent_[t] = r.damping;
-        } else {
-            df = area_[t] * arr.dmp * rate * inv_l_[t];
-            tangent_[t] = area_[t] * arr.dmp * inv_l_[t];
+        // dF = A PIS a f (g(eps_bar) - g(eps_bar_0)) + A DMP (eps_dot - eps_dot_0)
+        real_t df = area_[t] * arr.dmp * rate * inv_l_[t];
+        real_t c = area_[t] * arr.dmp * inv_l_[t];
+        if (active_scale_[t] != 0) {
+            const material::CurveSample g =
+                evaluators_[us(tr.block)]->velocity_factor(strain_rate_[t] * inv_max_rate_[t], segment_[t]);
+            df += active_scale_[t] * (g.value - g0_[t]);
+            c += active_scale_[t] * g.slope * inv_max_rate_[t] * inv_l_[t];
         }
         correction_[t] = df;
+        tangent_[t] = c;
         for (int j = 0; j < 3; ++j) {
             residual_[3 * tr.b + j] += dt_mid * df * e[j];
             residual_[3 * tr.a + j] -= dt_mid * df * e[j];
@@ -198,29 +180,65 @@ void MuscleDamping::evaluate(const Model& m, const State& s, const Eigen::Matrix
 
 void MuscleDamping::assemble(real_t dt_mid) {
     real_t* value = matrix_.valuePtr();
-    std::fill(value, value + matrix_.nonZeros(), 0.0);
-    const std::size_t n_dof = 3 * node_of_local_.size();
-    for (std::size_t k = 0; k < n_dof; ++k) value[diagonal_slot_[k]] = mass_[static_cast<index_t>(k)];
-    for (std::size_t t = 0; t < trusses_.size(); ++t) {
+    const std::size_t n_t = trusses_.size();
+    for (std::size_t t = 0; t < n_t; ++t) {
         const real_t c = tangent_[t];
-        if (!(c > 0) || !std::isfinite(c)) continue;
+        root_tangent_[t] = c > 0 && std::isfinite(c) ? std::sqrt(c) : 0.0;
+    }
+    std::fill(value, value + matrix_.nonZeros(), 0.0);
+    // S_tt = 1 + dt c_t sum over both nodes and free dofs of e_j^2 / m
+    for (std::size_t t = 0; t < n_t; ++t) {
+        const Truss& tr = trusses_[t];
         const real_t* e = &axis_[3 * t];
-        const real_t k = dt_mid * c;
-        const index_t* sl = &truss_slots_[k_slots_per_truss * t];
-        for (int q = 0; q < 6; ++q) {
-            const real_t v = k * e[k_lower[q][0]] * e[k_lower[q][1]];
-            value[sl[q]] += v;
-            value[sl[6 + q]] += v;
+        real_t w = 0;
+        for (index_t node : {tr.a, tr.b})
+            for (int j = 0; j < 3; ++j) w += e[j] * e[j] * inv_mass_[3 * us(node) + us(j)];
+        value[diagonal_slot_[t]] = 1 + dt_mid * root_tangent_[t] * root_tangent_[t] * w;
+    }
+    // S_ts = dt sqrt(c_t c_s) sign e_t . M^-1 e_s at the shared node
+    for (const Pair& p : pairs_) {
+        const real_t k = dt_mid * root_tangent_[us(p.t)] * root_tangent_[us(p.s)];
+        if (k == 0) continue;
+        const real_t* e1 = &axis_[3 * us(p.t)];
+        const real_t* e2 = &axis_[3 * us(p.s)];
+        const real_t* im = &inv_mass_[3 * us(p.node)];
+        value[p.slot] += k * p.sign * (e1[0] * e2[0] * im[0] + e1[1] * e2[1] * im[1] + e1[2] * e2[2] * im[2]);
+    }
+}
+
+bool MuscleDamping::newton_direction(real_t dt_mid) {
+    assemble(dt_mid);
+    if (!analysed_) {
+        solver_.analyzePattern(matrix_);
+        analysed_ = true;
+    }
+    solver_.factorize(matrix_);
+    if (solver_.info() != Eigen::Success) return false;
+    // rhs = -C^(1/2) B M^-1 R
+    for (std::size_t t = 0; t < trusses_.size(); ++t) {
+        const Truss& tr = trusses_[t];
+        const real_t* e = &axis_[3 * t];
+        real_t q = 0;
+        for (int j = 0; j < 3; ++j)
+            q += e[j] * (inv_mass_[3 * us(tr.b) + us(j)] * residual_[3 * tr.b + j] -
+                         inv_mass_[3 * us(tr.a) + us(j)] * residual_[3 * tr.a + j]);
+        truss_rhs_[static_cast<index_t>(t)] = -root_tangent_[t] * q;
+    }
+    truss_w_ = solver_.solve(truss_rhs_);
+    // d = -M^-1 (R + dt B^T C^(1/2) w)
+    step_ = residual_;
+    for (std::size_t t = 0; t < trusses_.size(); ++t) {
+        const real_t f = dt_mid * root_tangent_[t] * truss_w_[static_cast<index_t>(t)];
+        if (f == 0) continue;
+        const Truss& tr = trusses_[t];
+        const real_t* e = &axis_[3 * t];
+        for (int j = 0; j < 3; ++j) {
+            step_[3 * tr.b + j] += f * e[j];
+            step_[3 * tr.a + j] -= f * e[j];
         }
-        for (int i = 0; i < 3; ++i)
-            for (int j = 0; j < 3; ++j) value[sl[12 + 3 * i + j]] -= k * e[i] * e[j];
     }
-    // Known dofs: identity rows and columns (their Newton step is 0).
-    for (std::size_t k = 0; k < n_dof; ++k) {
-        if (!known_[k]) continue;
-        for (index_t q = dof_slot_start_[k]; q < dof_slot_start_[k + 1]; ++q) value[dof_slots_[us(q)]] = 0;
-        value[diagonal_slot_[k]] = 1;
-    }
+    for (index_t k = 0; k < step_.size(); ++k) step_[k] *= -inv_mass_[us(k)];
+    return true;
 }
 
 void MuscleDamping::apply(const Model& m, State& s, Workspace& ws) {
@@ -239,32 +257,36 @@ void MuscleDamping::apply(const Model& m, State& s, Workspace& ws) {
         const real_t* out = &bs.muscle[static_cast<std::size_t>(element::k_muscle_fields) * us(tr.element)];
         const BlockArrays& arr = blocks_[us(tr.block)];
         const real_t ref = bs.reference[us(tr.element)];
-        const real_t c = arr.velocity_curve ? arr.tangent[us(tr.element)]
-                                            : (ref > 0 ? arr.area * arr.dmp * arr.sno / ref : 0.0);
         real_t* e = &axis_[3 * t];
         real_t len2 = 0;
         for (int j = 0; j < 3; ++j) {
             e[j] = s.x[3 * us(tr.nb) + us(j)] - s.x[3 * us(tr.na) + us(j)];
             len2 += e[j] * e[j];
         }
-        if (!(c > 0) || !std::isfinite(c) || !(len2 > 0) || !(ref > 0)) {
-            e[0] = e[1] = e[2] = 0;  // no damper this cycle (slack, no DMP): no entries, no correction
+        active_scale_[t] = 0;
+        if (len2 > 0 && ref > 0) {
+            inv_l_[t] = arr.sno / ref;
+            stretch_[t] = out[0] * inv_l_[t];
+            strain_rate0_[t] = out[3];
+            area_[t] = arr.area;
+            if (arr.velocity_curve) {
+                // The force-velocity term at the kernel's rate (the same curve look-ups as its force).
+                material::Mat156::State st = bs.muscle_state[us(tr.element)];
+                const material::Mat156Evaluator& ev = *evaluators_[us(tr.block)];
+                const material::Mat156Evaluator::RatePart rp = ev.rate_part(stretch_[t], out[1], area_[t], st);
+                active_scale_[t] = std::isfinite(rp.active_scale) ? rp.active_scale : 0.0;
+                inv_max_rate_[t] = rp.inv_max_rate;
+                segment_[t] = st.svr_segment;
+                g0_[t] = ev.velocity_factor(strain_rate0_[t] * rp.inv_max_rate, segment_[t]).value;
+            }
+        }
+        if (!(len2 > 0) || !(ref > 0) || (active_scale_[t] == 0 && !(arr.dmp > 0))) {
+            e[0] = e[1] = e[2] = 0;  // no damper this cycle (no activation, no DMP): no correction
             continue;
         }
         any = true;
         const real_t inv_len = 1 / std::sqrt(len2);
         for (int j = 0; j < 3; ++j) e[j] *= inv_len;
-        inv_l_[t] = arr.sno / ref;
-        stretch_[t] = out[0] * inv_l_[t];
-        strain_rate0_[t] = out[3];
-        activation_[t] = out[1];
-        area_[t] = arr.area;
-        if (arr.velocity_curve) {
-            material::Mat156::State st = bs.muscle_state[us(tr.element)];
-            force0_[t] = evaluators_[us(tr.block)]
-                             ->respond(stretch_[t], strain_rate0_[t], activation_[t], area_[t], inv_l_[t], st)
-                             .force;
-        }
     }
     if (!any) return;  // every damper slack (no activation, no DMP): the explicit step is exact
 
@@ -288,12 +310,16 @@ void MuscleDamping::apply(const Model& m, State& s, Workspace& ws) {
             rhs0_[pd.dof] = dt_mid * s.a[g];
         }
     }
-    // Newton with an exact line search on the convex potential whose gradient is the residual.
+    for (index_t k = 0; k < n_dof; ++k) inv_mass_[us(k)] = known_[us(k)] ? 0.0 : 1 / mass_[k];
+
+    // Newton with a line search (strong Wolfe) on the convex potential whose gradient is the residual.
     dv_ = rhs0_;  // the explicit step (known dofs at their values, which stay)
-    evaluate(m, s, dv_, dt_mid);
+    evaluate(dv_, dt_mid);
     real_t v_scale = 0;
     for (index_t k = 0; k < n_dof; ++k) v_scale = std::max(v_scale, std::fabs(s.v[3 * us(node_of_local_[us(k) / 3]) + us(k) % 3]) + std::fabs(rhs0_[k]));
-    const real_t tolerance = 1e-12 * std::max<real_t>(v_scale, 1e-300);  // on |R_k| / m_k: a velocity
+    // On |R_k| / m_k, a velocity: 1e-9 of the nodes' velocities (the damper force is then exact
+    // to ~1e-9 m v/dt; round-off of the stiff terms, dt dF/m ~ 1e3 dv, sits near 1e-13).
+    const real_t tolerance = 1e-9 * std::max<real_t>(v_scale, 1e-300);
     auto converged = [&] {
         for (index_t k = 0; k < n_dof; ++k)
             if (std::fabs(residual_[k]) > tolerance * mass_[k]) return false;
@@ -301,7 +327,7 @@ void MuscleDamping::apply(const Model& m, State& s, Workspace& ws) {
     };
     auto slope = [&](real_t alpha) {  // d . R(dv + alpha d): increasing in alpha
         trial_ = dv_ + alpha * step_;
-        evaluate(m, s, trial_, dt_mid);
+        evaluate(trial_, dt_mid);
         return step_.dot(residual_);
     };
     constexpr int k_max_newton = 30, k_max_search = 40;
@@ -309,29 +335,25 @@ void MuscleDamping::apply(const Model& m, State& s, Workspace& ws) {
     while (!converged()) {
         if (last_iterations_ == k_max_newton) break;  // the last iterate stands (it is stable, only less exact)
         ++last_iterations_;
-        assemble(dt_mid);
-        if (!analysed_) {
-            solver_.analyzePattern(matrix_);
-            analysed_ = true;
-        }
-        solver_.factorize(matrix_);
-        if (solver_.info() != Eigen::Success) {
+        if (!newton_direction(dt_mid)) {
             failed = true;
             break;
         }
-        step_ = -solver_.solve(residual_);
         const real_t s0 = step_.dot(residual_);  // < 0: a descent direction
         if (!(s0 < 0)) break;                     // R is at round-off: nothing left to gain
+        // The line search stops where the slope along the step has fallen to a tenth of its start
+        // (the strong Wolfe curvature condition, which keeps Newton's global convergence on a
+        // convex function); the full step whenever it satisfies that.
+        const real_t enough = 0.1 * std::fabs(s0);
         real_t lo = 0, hi = 1, s_lo = s0, s_hi = slope(1);
-        real_t alpha = 1;
-        if (s_hi > 0) {
+        if (s_hi > enough) {
             // The minimum along the step lies in (0, 1): regula falsi (Illinois) on the slope.
             int side = 0;
             for (int it = 0; it < k_max_search; ++it) {
-                alpha = (lo * s_hi - hi * s_lo) / (s_hi - s_lo);
+                real_t alpha = (lo * s_hi - hi * s_lo) / (s_hi - s_lo);
                 if (!(alpha > lo && alpha < hi)) alpha = 0.5 * (lo + hi);
                 const real_t sa = slope(alpha);
-                if (std::fabs(sa) <= 1e-12 * std::fabs(s0)) break;
+                if (std::fabs(sa) <= enough) break;
                 if (sa > 0) {
                     hi = alpha, s_hi = sa;
                     if (side == 1) s_lo *= 0.5;
@@ -344,7 +366,6 @@ void MuscleDamping::apply(const Model& m, State& s, Workspace& ws) {
             }
         }
         dv_ = trial_;  // residual_, correction_ and tangent_ are those of dv_ (the last slope call)
-        (void)alpha;
     }
     max_iterations_ = std::max(max_iterations_, last_iterations_);
     if (failed) {

@@ -2,7 +2,7 @@
 // everything else explicit). docs/materials/mat156.md, "Implicit dampers", has the derivation.
 //
 // The damper part of a muscle force, F_d = A (PIS a f(lambda) g(eps_bar) + DMP eps_dot), has the
-// tangent c = dF/d(dL/dt) = (A/l) (DMP + |PIS| a |f| |g'|/(SRM s)); near eps_dot = 0 the force-
+// tangent c = dF/d(dL/dt) = (A/l) (DMP + PIS a f g'/(SRM s)); near eps_dot = 0 the force-
 // velocity curve is steep, and with the explicit step of the tissue (c dt / mu up to ~10^3) an
 // explicit damper is unstable: it rings until g saturates, creating energy. Here the velocity
 // update of the nodes of the damped trusses takes the damper force at the END velocity (backward
@@ -12,9 +12,10 @@
 // at the kernel's rate r0 (over the last step), B dv the change of each truss's length rate
 // (e.(dv_b - dv_a), axis e at x(n+1)), F the muscle force at x(n+1) and activation a(n+1) as a
 // function of the rate. F is monotone in the rate, so the system is the gradient of a convex
-// function of dv: Newton's method (Jacobian M + dt_mid B^T diag(dF/dr) B, one sparse LDL^T per
-// iteration, pattern and ordering analysed once; the fibres are chains, so the factor has almost
-// no fill) with an exact line search along each Newton direction converges from any start, also
+// function of dv: Newton's method (Jacobian J = M + dt_mid B^T diag(dF/dr) B, solved in truss
+// space through an SPD system with one unknown per truss, tridiagonal for a fibre chain: one
+// sparse LDL^T per iteration, pattern and ordering analysed once) with a line search (strong
+// Wolfe) along each Newton direction converges from any start, also
 // where the force-velocity curve saturates (one linearised step overshoots there: a sigmoid
 // defeats plain Newton, and the study's shortening runs chattered). A linear damper (DMP, or a
 // straight SVR segment) converges in one step. The correction dF_e = F(r) - F(r0) is added to
@@ -49,7 +50,7 @@ public:
     // asks for explicit dampers (ControlSettings::muscle_damping).
     static std::shared_ptr<MuscleDamping> create(const Model& m, const Workspace& ws);
 
-    // Points the kernel's output at this block's arrays (tangents written, implicit flags read).
+    // Points the kernel at this block's implicit flags (their dampers leave the stable step).
     void bind(index_t block, element::MuscleStepInput& mi);
 
     // After the accelerations a(n+1), the reactions and the next step are known (s.dt = dt(n+3/2),
@@ -68,7 +69,6 @@ private:
         index_t na, nb;  // global node numbers
     };
     struct BlockArrays {
-        std::vector<real_t> tangent;          // (n_elements) c_e, written by the kernel
         std::vector<unsigned char> implicit;  // (n_elements) 1: in this solve
         real_t area = 0, dmp = 0, sno = 1;    // *SECTION_BEAM A, *MAT_156 DMP and SNO
         bool velocity_curve = false;          // the SVR term is implicit too (PIS > 0, SVR non-decreasing)
@@ -80,32 +80,40 @@ private:
     std::vector<unsigned char> fixed_;     // (3 n_local) SPC-fixed dof
     struct PrescribedDof { index_t motion; index_t dof; };  // local dof of an active motion
     std::vector<PrescribedDof> prescribed_;
-    // A = M + dt C, lower triangle, fixed pattern; the value positions of each truss's 21 entries
-    // (blocks aa, bb: 6 each, lower; ba or ab: 9) and of the 3 n_local diagonal entries.
+    // The Newton system in truss space: with q = B d the trusses' rate changes and C = diag(c),
+    // J d = -R (J = M + dt B^T C B) is solved through S w = -C^(1/2) B M^-1 R,
+    // S = I + dt C^(1/2) B M^-1 B^T C^(1/2) (n_trusses, SPD; tridiagonal for a fibre chain),
+    // d = -M^-1 (R + dt B^T C^(1/2) w), with M^-1 = 0 at known dofs (their d is 0).
+    // S's lower triangle has a fixed pattern: the diagonal and one entry per pair of trusses that
+    // share a node.
     Eigen::SparseMatrix<real_t> matrix_;
-    std::vector<index_t> truss_slots_;     // (n_trusses x 21)
-    std::vector<index_t> diagonal_slot_;   // (3 n_local)
-    // Every off-diagonal slot per dof (row or column), for the Dirichlet elimination.
-    std::vector<index_t> dof_slot_start_, dof_slots_, dof_other_;
+    std::vector<index_t> diagonal_slot_;   // (n_trusses)
+    struct Pair { index_t slot, t, s, node; real_t sign; };  // trusses t, s sharing local node `node`
+    std::vector<Pair> pairs_;
     Eigen::SimplicialLDLT<Eigen::SparseMatrix<real_t>, Eigen::Lower, Eigen::AMDOrdering<int>> solver_;
-    Eigen::Matrix<real_t, Eigen::Dynamic, 1> dv_;
+    bool analysed_ = false;
     std::vector<unsigned char> known_;     // (3 n_local) dof with known dv this cycle
+    std::vector<real_t> inv_mass_;         // (3 n_local) 1/m, 0 at known dofs
     std::vector<real_t> axis_;             // (n_trusses x 3) unit axis at x(n+1)
     std::vector<real_t> delta_;            // (3 n_local) nodal correction forces
     std::vector<real_t> correction_;       // (n_trusses) dF_e
-    // Per truss, fixed within one apply: the kernel's stretch, strain rate, activation, 1/l_orig
-    // and area; the force at the kernel's rate (evaluated here, so that dF = 0 at dv = 0 exactly).
-    std::vector<real_t> stretch_, strain_rate0_, strain_rate_, activation_, inv_l_, area_, force0_;
-    std::vector<real_t> tangent_;          // (n_trusses) dF/d(dL/dt) at the current iterate
+    // Per truss, fixed within one apply: stretch, the kernel's strain rate, 1/l_orig, area, the
+    // force-velocity scale A PIS a f (0: the SVR term is explicit), 1/(SRM s), g at the kernel's
+    // rate and its cached SVR segment.
+    std::vector<real_t> stretch_, strain_rate0_, strain_rate_, inv_l_, area_, active_scale_, inv_max_rate_, g0_;
+    std::vector<index_t> segment_;
+    std::vector<real_t> tangent_, root_tangent_;  // (n_trusses) c = dF/d(dL/dt) at the iterate, sqrt(c)
     std::vector<std::optional<material::Mat156Evaluator>> evaluators_;  // (n_blocks; unused for other blocks)
-    Eigen::Matrix<real_t, Eigen::Dynamic, 1> trial_, step_, residual_, mass_, rhs0_;
+    Eigen::Matrix<real_t, Eigen::Dynamic, 1> dv_, trial_, step_, residual_, mass_, rhs0_;  // (3 n_local)
+    Eigen::Matrix<real_t, Eigen::Dynamic, 1> truss_rhs_, truss_w_;                         // (n_trusses)
     int last_iterations_ = 0, max_iterations_ = 0;
 
-    // The force changes dF_e (correction_) and tangents at dv; returns the residual
-    // M dv + dt_mid B^T dF - dt_mid M a in residual_ (known dofs: 0).
-    void evaluate(const Model& m, const State& s, const Eigen::Matrix<real_t, Eigen::Dynamic, 1>& dv, real_t dt_mid);
+    // The force changes dF_e (correction_) and tangents at dv, and the residual
+    // M (dv - dt a) + dt B^T dF in residual_ (known dofs: 0).
+    void evaluate(const Eigen::Matrix<real_t, Eigen::Dynamic, 1>& dv, real_t dt_mid);
     void assemble(real_t dt_mid);
-    bool analysed_ = false;
+    // The Newton direction step_ = -J^-1 residual_; false if S could not be factorised.
+    bool newton_direction(real_t dt_mid);
 
     void build(const Model& m, const Workspace& ws);
 };

@@ -15,7 +15,9 @@
 //   lengthening, and lengthening at a = 0.2 turned unstable; in session 4 the Ogden kernel
 //   rewrite (projector assembly, 2e-16 relative on a material point) moved the impact's force at
 //   the maximum by up to 3 %, its peak indentation by 0.3 % and lengthening by 4 %, every run
-//   staying normal and every trend holding. So a legitimate round-off change
+//   staying normal and every trend holding; in session 7 the implicit dampers' Newton tolerance
+//   (1e-12 -> 1e-9 of the nodal velocities) moved impact and shortening values by up to 0.3 %.
+//   So a legitimate round-off change
 //   fails this test on purpose: check that the differences are of that kind and size, then
 //   rewrite the reference (MYODYN_UPDATE_REFERENCE=1) in the same commit, saying so.
 // - peak time: 0.15 ms absolute: it is sampled every 0.1 ms, and a flat maximum may move by one
