@@ -92,12 +92,20 @@ inline void orthogonal_unit(const real_t v[3], real_t u[3]) {
 }
 
 // The largest root t in [sqrt 3, 2] of t^3 - 3 t - 2 a = 0 for a in [0, 1], i.e. 2 cos(acos(a) / 3),
-// without acos and cos: a cubic least-squares fit of that function on [0, 1] (error <= 1.4e-4)
-// and two Newton steps (the root is simple, f' = 3 t^2 - 3 >= 6: error <= 2 ulp, checked on 4001
-// points against the trigonometric form).
+// without acos and cos: a degree-8 least-squares fit of that function on [0, 1] in Chebyshev
+// nodes (error <= 8.6e-9), evaluated by Estrin's scheme (short dependency chain), and one Newton
+// step (the root is simple, f' = 3 t^2 - 3 >= 6, so the error squares: <= 3 ulp against the
+// trigonometric form on 200,001 points, as the former cubic fit with two Newton steps; one
+// division less on the latency chain).
 inline real_t largest_smith_root(real_t a) {
-    real_t t = 1.732184864127569 + a * (0.33043043050050336 + a * (-0.08126238740483392 + a * 0.01874941407216504));
-    for (int it = 0; it < 2; ++it) t -= (t * (t * t - 3.0) - 2.0 * a) / (3.0 * (t * t - 1.0));
+    const real_t a2 = a * a, a4 = a2 * a2;
+    const real_t p01 = 1.7320508160771473 + 0.33333253545436259 * a;
+    const real_t p23 = -0.096206550931572959 + 0.049197679400481059 * a;
+    const real_t p45 = -0.030190566774003863 + 0.018744179736914713 * a;
+    const real_t p67 = -0.0098590655213992105 + 0.0035427642388999045 * a;
+    const real_t p03 = p01 + p23 * a2, p47 = p45 + p67 * a2;
+    real_t t = p03 + (p47 + -0.00061179793006451084 * a4) * a4;
+    t -= (t * (t * t - 3.0) - 2.0 * a) / (3.0 * (t * t - 1.0));
     return t;
 }
 
@@ -121,21 +129,30 @@ bool spectrum_sym3(const real_t a[6], SymSpectrum3& sp) {
     real_t scale = 0;
     for (int c = 0; c < 6; ++c) scale = std::max(scale, std::fabs(d[c]));
     if (!(scale > 1e-290)) return false;
-    const real_t inv_scale = 1.0 / scale;
+    // Scaling only keeps d^3 in range: where it is (every strain a solid sees), it is left out,
+    // and with it two divisions on the latency chain of the kernels' spectrum.
+    const bool scaled = !(scale > 1e-60 && scale < 1e60);
+    const real_t inv_scale = scaled ? 1.0 / scale : 1.0;
+    if (!scaled) scale = 1;
     for (int c = 0; c < 6; ++c) d[c] *= inv_scale;
-    const real_t tr3 = (d[0] + d[1] + d[2]) / 3.0;
+    const real_t tr3 = (d[0] + d[1] + d[2]) * (1.0 / 3.0);
     d[0] -= tr3;
     d[1] -= tr3;
     d[2] -= tr3;
-    real_t rescale = 0;
-    for (int c = 0; c < 6; ++c) rescale = std::max(rescale, std::fabs(d[c]));
-    if (!(rescale > 0)) return false;
-    const real_t inv_rescale = 1.0 / rescale;
-    for (int c = 0; c < 6; ++c) d[c] *= inv_rescale;
+    real_t rescale = 1;
+    if (scaled) {
+        rescale = 0;
+        for (int c = 0; c < 6; ++c) rescale = std::max(rescale, std::fabs(d[c]));
+        if (!(rescale > 0)) return false;
+        const real_t inv_rescale = 1.0 / rescale;
+        for (int c = 0; c < 6; ++c) d[c] *= inv_rescale;
+    } else if (d[0] == 0 && d[1] == 0 && d[2] == 0 && d[3] == 0 && d[4] == 0 && d[5] == 0) {
+        return false;
+    }
     const real_t j2 = 0.5 * (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) + d[3] * d[3] + d[4] * d[4] + d[5] * d[5];
     const real_t j3 = d[0] * (d[1] * d[2] - d[4] * d[4]) - d[3] * (d[3] * d[2] - d[4] * d[5]) +
                       d[5] * (d[3] * d[4] - d[1] * d[5]);
-    const real_t rs = std::sqrt(j2 / 3.0);
+    const real_t rs = std::sqrt(j2 * (1.0 / 3.0));
     const real_t cos3 = std::clamp(0.5 * j3 / (rs * rs * rs), -1.0, 1.0);
     const real_t ac = std::fabs(cos3);
     // Roots of t^3 - 3t - 2 ac: t1 (largest), t2 = (sqrt(12 - 3 t1^2) - t1) / 2 (middle, refined by

@@ -131,7 +131,7 @@ inline void assemble_spectral(const SymEigen3& e, const real_t s[3], real_t p, r
 struct SymSpectrum3 {
     real_t value[3];   // eigenvalues of A (unordered)
     bool separated;    // (t_2 - t_3)^2 >= 0.3 for the two closest roots t (below): projectors usable
-    real_t d[6];       // scaled deviator (max |entry| 1), Voigt
+    real_t d[6];       // deviator of A, Voigt (scaled to max |entry| 1 only outside 1e-60 .. 1e60)
     real_t t[3];       // its eigenvalues divided by rs = sqrt(J2(d) / 3): roots of t^3 - 3t - 2 cos3a
     real_t rs;
 };

@@ -16,7 +16,8 @@
 //   rewrite (projector assembly, 2e-16 relative on a material point) moved the impact's force at
 //   the maximum by up to 3 %, its peak indentation by 0.3 % and lengthening by 4 %, every run
 //   staying normal and every trend holding; in session 7 the implicit dampers' Newton tolerance
-//   (1e-12 -> 1e-9 of the nodal velocities) moved impact and shortening values by up to 0.3 %.
+//   (1e-12 -> 1e-9 of the nodal velocities) moved impact and shortening values by up to 0.3 %,
+//   and the division-free spectrum (round-off) impact values by 0.13 % and lengthening by 4.6 %.
 //   So a legitimate round-off change
 //   fails this test on purpose: check that the differences are of that kind and size, then
 //   rewrite the reference (MYODYN_UPDATE_REFERENCE=1) in the same commit, saying so.
