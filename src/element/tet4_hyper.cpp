@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 #include "element/hexa_geometry.hpp"
 #include "element/tet4_geometry.hpp"
@@ -36,6 +37,28 @@ std::vector<real_t> tet4_reference_gradients(const Model& model, const ElementBl
 //   forces V sigma grad N_a = sigma c_a / 6 (no division);
 //   mid-step edges em_k = e_k - dt/2 ev_k and cofactors cm_k, M = sum_k ev_k (x) cm_k = 6 V_mid L:
 //   the work V_mid sigma : dt sym(L) = dt/6 sigma : sym(M) needs no division either.
+namespace {
+
+// F = sum_k e_k (x) G_k of element `conn` (see above); the kernel's pass over a batch and its
+// element body use this one function, so both see the same F.
+inline void deformation_gradient(const real_t* x, const index_t* conn, const real_t* g0, real_t F[9]) {
+    const real_t* x0 = x + 3 * static_cast<std::size_t>(conn[0]);
+    real_t ed[3][3];
+    for (int k = 0; k < 3; ++k) {
+        const real_t* xa = x + 3 * static_cast<std::size_t>(conn[k + 1]);
+        for (int j = 0; j < 3; ++j) ed[k][j] = xa[j] - x0[j];
+    }
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) F[3 * i + j] = ed[0][i] * g0[j] + ed[1][i] * g0[3 + j] + ed[2][i] * g0[6 + j];
+}
+
+// Laws split into prepare/finish (material/ogden.hpp) run prepare over a batch of elements first.
+template <class Law>
+constexpr bool k_batched = std::is_same_v<Law, material::Ogden>;
+constexpr index_t k_batch = 16;
+
+}  // namespace
+
 template <class Law>
 RangeResult tet4_hyperelastic_forces(const ElementBlock& block, const Law& law, BlockState& bs,
                                      const StepInput& in, index_t e0, index_t e1, real_t* corner_force,
@@ -55,7 +78,18 @@ RangeResult tet4_hyperelastic_forces(const ElementBlock& block, const Law& law, 
     real_t* history = bs.history.data();
     const real_t density = law.density, q1 = in.bulk_q1, q2 = in.bulk_q2;
     const real_t mu_v = material::viscous_damping_coefficient(law);  // *MAT_181 MU, else 0
-    for (index_t e = e0; e < e1; ++e) {
+    [[maybe_unused]] typename std::conditional_t<k_batched<Law>, material::Ogden::Prepared, char> prepared[k_batch];
+    [[maybe_unused]] real_t batch_f[k_batch][9];
+    for (index_t b0 = e0; b0 < e1; b0 += k_batched<Law> ? k_batch : e1 - e0) {
+    const index_t b1 = k_batched<Law> ? std::min(e1, b0 + k_batch) : e1;
+    if constexpr (k_batched<Law>) {
+        for (index_t e = b0; e < b1; ++e) {
+            const std::size_t ue = static_cast<std::size_t>(e);
+            deformation_gradient(x, nodes + 4 * ue, grad0 + 12 * ue + 3, batch_f[e - b0]);
+        }
+        law.prepare_batch(batch_f, prepared, static_cast<int>(b1 - b0));
+    }
+    for (index_t e = b0; e < b1; ++e) {
         const std::size_t ue = static_cast<std::size_t>(e);
         const index_t* conn = nodes + 4 * ue;
         const real_t* x0 = x + 3 * static_cast<std::size_t>(conn[0]);
@@ -85,16 +119,18 @@ RangeResult tet4_hyperelastic_forces(const ElementBlock& block, const Law& law, 
         }
         for (int j = 0; j < 3; ++j) cf[0][j] = -(cf[1][j] + cf[2][j] + cf[3][j]);
         // F_ij = sum_k e_ki dN_k/dX_j
-        const real_t* g0 = grad0 + 12 * ue + 3;  // G_1, G_2, G_3
-        real_t F[9];
-        for (int i = 0; i < 3; ++i)
-            for (int j = 0; j < 3; ++j)
-                F[3 * i + j] = ed[0][i] * g0[j] + ed[1][i] * g0[3 + j] + ed[2][i] * g0[6 + j];
         real_t* s = stress + 6 * ue;
         const real_t s_old[6] = {s[0], s[1], s[2], s[3], s[4], s[5]};
         real_t sn[6];
         real_t* hist = hs > 0 ? history + hs * ue : nullptr;
-        const material::PointResult pr = law.evaluate(F, dt, hist, hist, sn);
+        material::PointResult pr;
+        if constexpr (k_batched<Law>) {
+            pr = law.finish(batch_f[e - b0], prepared[e - b0], dt, hist, hist, sn);
+        } else {
+            real_t F[9];
+            deformation_gradient(x, conn, grad0 + 12 * ue + 3, F);
+            pr = law.evaluate(F, dt, hist, hist, sn);
+        }
         for (int c = 0; c < 6; ++c) s[c] = sn[c];
         if (!pr.ok && r.diag.failure == Failure::none)
             r.diag = Diagnostics{Failure::not_finite, k_no_index, e, sixth * six_v};
@@ -153,6 +189,7 @@ RangeResult tet4_hyperelastic_forces(const ElementBlock& block, const Law& law, 
             f[3 * a + 2] = szx * cf[a][0] + syz * cf[a][1] + sz * cf[a][2];
         }
         r.dt_min = std::min(r.dt_min, elem_dt[ue]);
+    }
     }
     return r;
 }

@@ -6,6 +6,10 @@
 #include <cmath>
 #include <utility>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace myodyn::material {
 
 namespace {
@@ -172,6 +176,94 @@ bool spectrum_sym3(const real_t a[6], SymSpectrum3& sp) {
     sp.rs = rs;
     sp.separated = true;
     return true;
+}
+
+void spectrum_sym3_pair(const real_t a0[6], const real_t a1[6], SymSpectrum3& s0, SymSpectrum3& s1) {
+#if defined(__SSE2__)
+    // spectrum_sym3's unscaled path for two matrices in the two lanes: the same operations in the
+    // same order (packed and scalar SSE2 arithmetic round alike), so each lane equals the scalar
+    // result bit for bit. A lane outside that path (deviator out of 1e-60 .. 1e60, zero, or two
+    // roots closer than k_min_separation) is redone by spectrum_sym3 itself.
+    auto pack = [&](int c) { return _mm_set_pd(a1[c], a0[c]); };
+    const __m128d third = _mm_set1_pd(1.0 / 3.0), three = _mm_set1_pd(3.0), half = _mm_set1_pd(0.5);
+    const __m128d abs_mask = _mm_castsi128_pd(_mm_set1_epi64x(0x7fffffffffffffffLL));
+    const __m128d mean = _mm_div_pd(_mm_add_pd(_mm_add_pd(pack(0), pack(1)), pack(2)), three);
+    __m128d d[6] = {_mm_sub_pd(pack(0), mean), _mm_sub_pd(pack(1), mean), _mm_sub_pd(pack(2), mean),
+                    pack(3), pack(4), pack(5)};
+    __m128d scale = _mm_setzero_pd();
+    for (int c = 0; c < 6; ++c) scale = _mm_max_pd(scale, _mm_and_pd(d[c], abs_mask));
+    const __m128d in_range = _mm_and_pd(_mm_cmpgt_pd(scale, _mm_set1_pd(1e-60)), _mm_cmplt_pd(scale, _mm_set1_pd(1e60)));
+    const __m128d tr3 = _mm_mul_pd(_mm_add_pd(_mm_add_pd(d[0], d[1]), d[2]), third);
+    for (int c = 0; c < 3; ++c) d[c] = _mm_sub_pd(d[c], tr3);
+    __m128d nonzero = _mm_setzero_pd();
+    for (int c = 0; c < 6; ++c) nonzero = _mm_or_pd(nonzero, _mm_cmpneq_pd(d[c], _mm_setzero_pd()));
+    const __m128d j2 = _mm_add_pd(
+        _mm_add_pd(_mm_add_pd(_mm_mul_pd(half, _mm_add_pd(_mm_add_pd(_mm_mul_pd(d[0], d[0]), _mm_mul_pd(d[1], d[1])),
+                                                          _mm_mul_pd(d[2], d[2]))),
+                              _mm_mul_pd(d[3], d[3])),
+                   _mm_mul_pd(d[4], d[4])),
+        _mm_mul_pd(d[5], d[5]));
+    const __m128d j3 = _mm_add_pd(
+        _mm_sub_pd(_mm_mul_pd(d[0], _mm_sub_pd(_mm_mul_pd(d[1], d[2]), _mm_mul_pd(d[4], d[4]))),
+                   _mm_mul_pd(d[3], _mm_sub_pd(_mm_mul_pd(d[3], d[2]), _mm_mul_pd(d[4], d[5])))),
+        _mm_mul_pd(d[5], _mm_sub_pd(_mm_mul_pd(d[3], d[4]), _mm_mul_pd(d[1], d[5]))));
+    const __m128d rs = _mm_sqrt_pd(_mm_mul_pd(j2, third));
+    const __m128d one = _mm_set1_pd(1.0);
+    __m128d cos3 = _mm_div_pd(_mm_mul_pd(half, j3), _mm_mul_pd(_mm_mul_pd(rs, rs), rs));
+    cos3 = _mm_max_pd(_mm_set1_pd(-1.0), _mm_min_pd(cos3, one));  // std::clamp for a number
+    const __m128d ac = _mm_and_pd(cos3, abs_mask);
+    // largest_smith_root, lane-wise
+    const __m128d ac2 = _mm_mul_pd(ac, ac), ac4 = _mm_mul_pd(ac2, ac2);
+    auto lin = [&](real_t c0, real_t c1) { return _mm_add_pd(_mm_set1_pd(c0), _mm_mul_pd(_mm_set1_pd(c1), ac)); };
+    const __m128d p01 = lin(1.7320508160771473, 0.33333253545436259);
+    const __m128d p23 = lin(-0.096206550931572959, 0.049197679400481059);
+    const __m128d p45 = lin(-0.030190566774003863, 0.018744179736914713);
+    const __m128d p67 = lin(-0.0098590655213992105, 0.0035427642388999045);
+    const __m128d p03 = _mm_add_pd(p01, _mm_mul_pd(p23, ac2)), p47 = _mm_add_pd(p45, _mm_mul_pd(p67, ac2));
+    __m128d t1 = _mm_add_pd(p03, _mm_mul_pd(_mm_add_pd(p47, _mm_mul_pd(_mm_set1_pd(-0.00061179793006451084), ac4)), ac4));
+    const __m128d two = _mm_set1_pd(2.0);
+    auto newton = [&](__m128d t) {
+        const __m128d tt = _mm_mul_pd(t, t);
+        const __m128d f = _mm_sub_pd(_mm_mul_pd(t, _mm_sub_pd(tt, three)), _mm_mul_pd(two, ac));
+        return _mm_sub_pd(t, _mm_div_pd(f, _mm_mul_pd(three, _mm_sub_pd(tt, one))));
+    };
+    t1 = newton(t1);
+    const __m128d disc = _mm_sub_pd(_mm_set1_pd(12.0), _mm_mul_pd(_mm_mul_pd(three, t1), t1));
+    const __m128d separated = _mm_cmpge_pd(disc, _mm_set1_pd(k_min_separation));
+    __m128d t2 = _mm_mul_pd(half, _mm_sub_pd(_mm_sqrt_pd(_mm_max_pd(disc, _mm_setzero_pd())), t1));
+    t2 = newton(t2);
+    const __m128d t3 = _mm_sub_pd(_mm_sub_pd(_mm_setzero_pd(), t1), t2);
+    const __m128d sign = _mm_or_pd(_mm_and_pd(_mm_cmpge_pd(cos3, _mm_setzero_pd()), one),
+                                   _mm_andnot_pd(_mm_cmpge_pd(cos3, _mm_setzero_pd()), _mm_set1_pd(-1.0)));
+    const __m128d t[3] = {_mm_mul_pd(sign, t1), _mm_mul_pd(sign, t2), _mm_mul_pd(sign, t3)};
+    const int ok = _mm_movemask_pd(_mm_and_pd(_mm_and_pd(in_range, nonzero), separated));
+    alignas(16) real_t lane[2];
+    SymSpectrum3* out[2] = {&s0, &s1};
+    const real_t* in[2] = {a0, a1};
+    for (int l = 0; l < 2; ++l) {
+        if (!(ok & (1 << l))) {
+            spectrum_sym3(in[l], *out[l]);
+            continue;
+        }
+        SymSpectrum3& sp = *out[l];
+        for (int c = 0; c < 6; ++c) {
+            _mm_store_pd(lane, d[c]);
+            sp.d[c] = lane[l];
+        }
+        for (int k = 0; k < 3; ++k) {
+            _mm_store_pd(lane, t[k]);
+            sp.t[k] = lane[l];
+            _mm_store_pd(lane, _mm_add_pd(mean, _mm_add_pd(tr3, _mm_mul_pd(rs, t[k]))));
+            sp.value[k] = lane[l];
+        }
+        _mm_store_pd(lane, rs);
+        sp.rs = lane[l];
+        sp.separated = true;
+    }
+#else
+    spectrum_sym3(a0, s0);
+    spectrum_sym3(a1, s1);
+#endif
 }
 
 void assemble_from_projectors(const SymSpectrum3& sp, const real_t sk[3], real_t p, real_t sigma[6]) {

@@ -137,6 +137,9 @@ struct SymSpectrum3 {
 };
 // Fills s.value and, when separated, the rest; returns s.separated.
 bool spectrum_sym3(const real_t a[6], SymSpectrum3& s);
+// spectrum_sym3 of two matrices at once (the two SSE2 lanes), each result bit for bit that of
+// spectrum_sym3 (which it calls for a matrix outside its common path).
+void spectrum_sym3_pair(const real_t a0[6], const real_t a1[6], SymSpectrum3& s0, SymSpectrum3& s1);
 // sigma = sum_k sk[k] n_k n_k^T + p I for a separated spectrum (sk in the order of s.value).
 void assemble_from_projectors(const SymSpectrum3& s, const real_t sk[3], real_t p, real_t sigma[6]);
 

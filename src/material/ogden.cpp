@@ -296,13 +296,45 @@ inline PointResult failed_point(real_t sigma[6]) {
 
 PointResult Ogden::evaluate(const real_t F[9], real_t dt, const real_t* hist_n, real_t* hist_np1,
                             real_t sigma[6]) const {
-    const Kinematics kin = compute_kinematics(F);
+    Prepared p;
+    prepare(F, p);
+    return finish(F, p, dt, hist_n, hist_np1, sigma);
+}
+
+void Ogden::prepare(const real_t F[9], Prepared& p) const {
+    p.kin = compute_kinematics(F);
+    p.separated = false;
+    if (all_even && p.kin.j > 0) return;  // the eigen-free path needs no spectrum
+    // Eigenvalues beta_k of b - I; eigenvectors (finish) only when two stretches are close (else
+    // the stress is assembled from the projectors, hyperelastic_common.hpp).
+    p.separated = spectrum_sym3(p.kin.bm, p.sp);
+}
+
+void Ogden::prepare_batch(const real_t (*F)[9], Prepared* p, int n) const {
+    int pending = -1;  // an element waiting for a partner in the pair solver
+    for (int i = 0; i < n; ++i) {
+        p[i].kin = compute_kinematics(F[i]);
+        p[i].separated = false;
+        if (all_even && p[i].kin.j > 0) continue;
+        if (pending < 0) {
+            pending = i;
+        } else {
+            spectrum_sym3_pair(p[pending].kin.bm, p[i].kin.bm, p[pending].sp, p[i].sp);
+            p[pending].separated = p[pending].sp.separated;
+            p[i].separated = p[i].sp.separated;
+            pending = -1;
+        }
+    }
+    if (pending >= 0) p[pending].separated = spectrum_sym3(p[pending].kin.bm, p[pending].sp);
+}
+
+PointResult Ogden::finish(const real_t F[9], const Prepared& pre, real_t dt, const real_t* hist_n,
+                          real_t* hist_np1, real_t sigma[6]) const {
+    const Kinematics& kin = pre.kin;
     if (all_even && kin.j > 0) return evaluate_even_powers(*this, kin, F, dt, hist_n, hist_np1, sigma);
-    // Eigenvalues beta_k of b - I; eigenvectors only when two stretches are close (else the
-    // stress is assembled from the projectors, hyperelastic_common.hpp).
-    SymSpectrum3 sp;
+    const SymSpectrum3& sp = pre.sp;
     SymEigen3 e;
-    const bool separated = spectrum_sym3(kin.bm, sp);
+    const bool separated = pre.separated;
     if (!separated) e = eigen_sym3(kin.bm);
     const real_t* beta = separated ? sp.value : e.value;
     // A NaN fails one of the tests.

@@ -100,6 +100,22 @@ struct Ogden {
     PointResult evaluate(const real_t F[9], real_t dt, const real_t* hist_n, real_t* hist_np1,
                          real_t sigma[6]) const;
 
+    // evaluate in two halves, for kernels that run the first over a batch of elements before the
+    // second (element/tet4_hyper.cpp): the kinematics and the closed-form spectrum of consecutive
+    // elements are independent latency chains (divisions, square roots) that overlap when they
+    // follow each other, not when each is buried in a whole element. finish(F, prepare(F)) is
+    // evaluate(F), bit for bit.
+    struct Prepared {
+        Kinematics kin;
+        SymSpectrum3 sp;         // general path: the spectrum of b - I, valid when separated
+        bool separated = false;
+    };
+    void prepare(const real_t F[9], Prepared& p) const;
+    // prepare of n elements, the spectra two at a time (spectrum_sym3_pair): the same results.
+    void prepare_batch(const real_t (*F)[9], Prepared* p, int n) const;
+    PointResult finish(const real_t F[9], const Prepared& pre, real_t dt, const real_t* hist_n, real_t* hist_np1,
+                       real_t sigma[6]) const;
+
     // Elastic strain energy per reference volume at F (Prony terms excluded).
     real_t strain_energy(const real_t F[9]) const;
 
