@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 #include <fmt/format.h>
 
@@ -281,6 +282,27 @@ HexRangeResult hex8_elastic_forces(const ElementBlock& block, const material::El
 // T = sigma cof(F) (so that T B0_a = V0 P b0_a); the viscous forms (IHQ 1-3) use the current
 // configuration the same way. Mathematically the formulation of hex8.hpp; the corner sums are
 // only reassociated (round-off).
+namespace {
+
+// F = sum_k c_k (x) G0_k / V0 of one element from its current coefficients c and cached G0: the
+// kernel's batch pass and its element body use this one function, so both see the same F.
+inline void hex_deformation_gradient(const real_t (*c)[3], const real_t (*G0)[3], real_t inv_vol0, real_t F[9]) {
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) {
+            real_t a = 0;
+            for (int k = 0; k < 6; ++k) a += c[k + 1][i] * G0[k][j];
+            F[3 * i + j] = a * inv_vol0;
+        }
+}
+
+// Laws split into prepare/finish (material/ogden.hpp) run prepare over a batch of elements first
+// (with the set-up cache of reference terms and non-even exponents; otherwise per element).
+template <class Law>
+constexpr bool k_hex_batched = std::is_same_v<Law, material::Ogden>;
+constexpr index_t k_hex_batch = 16;
+
+}  // namespace
+
 template <class Law>
 HexRangeResult hex8_hyperelastic_forces(const ElementBlock& block, const Law& law, const HourglassControl& hg,
                                         BlockState& bs, const HexArrays& arrays, const StepInput& in, index_t e0,
@@ -305,7 +327,31 @@ HexRangeResult hex8_hyperelastic_forces(const ElementBlock& block, const Law& la
     // Without viscous damping and with the stiffness form (or IHQ 1) the current-configuration
     // stress multiplying G_k is q I: q G_k instead of a 3 x 3 product (the same numbers).
     const bool diagonal_qc = !(mu_v > 0) && (stiffness || !orthogonal);
-    for (index_t e = e0; e < e1; ++e) {
+    // Only the general Ogden path gains (its spectra overlap); the even-power path has no spectrum,
+    // and the second gather of a batch pass costs it more than it saves (measured).
+    bool batched = false;
+    if constexpr (k_hex_batched<Law>) batched = cache != nullptr && !law.all_even;
+    [[maybe_unused]] typename std::conditional_t<k_hex_batched<Law>, material::Ogden::Prepared, char> prepared[k_hex_batch];
+    [[maybe_unused]] real_t batch_f[k_hex_batch][9];
+    for (index_t b0 = e0; b0 < e1; b0 += batched ? k_hex_batch : e1 - e0) {
+    const index_t b1 = batched ? std::min(e1, b0 + k_hex_batch) : e1;
+    if constexpr (k_hex_batched<Law>) {
+        if (batched) {
+            for (index_t e = b0; e < b1; ++e) {
+                const std::size_t ue = us(e);
+                const index_t* conn = nodes + 8 * ue;
+                real_t p[8][3], c[8][3];
+                for (int a = 0; a < 8; ++a)
+                    for (int j = 0; j < 3; ++j) p[a][j] = x[3 * us(conn[a]) + us(j)];
+                hex_coefficients(p, c);
+                const real_t* ref = cache + k_hex_cache * ue;
+                hex_deformation_gradient(c, reinterpret_cast<const real_t(*)[3]>(ref), 1.0 / reference[ue],
+                                         batch_f[e - b0]);
+            }
+            law.prepare_batch(batch_f, prepared, static_cast<int>(b1 - b0));
+        }
+    }
+    for (index_t e = b0; e < b1; ++e) {
         const std::size_t ue = us(e);
         const index_t* conn = nodes + 8 * ue;
         real_t* f = corner_force + 24 * ue;
@@ -340,17 +386,11 @@ HexRangeResult hex8_hyperelastic_forces(const ElementBlock& block, const Law& la
         hex_coefficients(p, c);
         hex_coefficients(vel, cv);
         // F = sum_k c_k (x) G0_k / V0 and Fdot = sum_k cv_k (x) G0_k / V0 (the volume averages).
-        real_t F[9], Fd[9];
-        for (int i = 0; i < 3; ++i)
-            for (int j = 0; j < 3; ++j) {
-                real_t a = 0, b = 0;
-                for (int k = 0; k < 6; ++k) {
-                    a += c[k + 1][i] * G0[k][j];
-                    b += cv[k + 1][i] * G0[k][j];
-                }
-                F[3 * i + j] = a * inv_vol0;
-                Fd[3 * i + j] = b * inv_vol0;
-            }
+        real_t F_local[9], Fd[9];
+        const real_t* F = F_local;
+        if (batched) F = batch_f[e - b0];
+        else hex_deformation_gradient(c, G0, inv_vol0, F_local);
+        hex_deformation_gradient(cv, G0, inv_vol0, Fd);
 
         real_t G[6][3];
         const real_t vol = hex_volume_derivatives(c, G);
@@ -361,7 +401,12 @@ HexRangeResult hex8_hyperelastic_forces(const ElementBlock& block, const Law& la
         real_t* s = stress + 6 * ue;
         const real_t s_old[6] = {s[0], s[1], s[2], s[3], s[4], s[5]};
         real_t* hist = hs > 0 ? history + hs * ue : nullptr;
-        const material::PointResult pr = law.evaluate(F, dt, hist, hist, s);
+        material::PointResult pr;
+        if constexpr (k_hex_batched<Law>) {
+            pr = batched ? law.finish(F, prepared[e - b0], dt, hist, hist, s) : law.evaluate(F, dt, hist, hist, s);
+        } else {
+            pr = law.evaluate(F, dt, hist, hist, s);
+        }
         if (!pr.ok) {
             fail_element(r, Failure::not_finite, e, vol, f, elem_dt);
             continue;
@@ -476,6 +521,7 @@ HexRangeResult hex8_hyperelastic_forces(const ElementBlock& block, const Law& la
         }
         hex_synthesis<false>(W, f);
         r.dt_min = std::min(r.dt_min, elem_dt[ue]);
+    }
     }
     return r;
 }
