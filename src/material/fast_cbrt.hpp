@@ -8,6 +8,7 @@
 #include <cstdint>
 
 #include "core/types.hpp"
+#include "material/lanes.hpp"
 
 namespace myodyn::material {
 
@@ -23,6 +24,22 @@ inline real_t cbrt_positive(real_t x) {
     real_t y = std::bit_cast<real_t>(bits / 3 + (std::uint64_t{715094163} << 32));
     for (int it = 0; it < 2; ++it) {
         const real_t y3 = y * y * y;
+        y *= (y3 + 2 * x) / (2 * y3 + x);
+    }
+    return y + (x / (y * y) - y) * (1.0 / 3.0);
+}
+
+// cbrt_positive of two lanes (lanes.hpp): each lane bit for bit cbrt_positive of it (the same
+// operations, packed); a lane outside [2^-1000, 2^1000] sends both to the scalar function.
+inline real_t cbrt_positive_lanes(real_t x) { return cbrt_positive(x); }
+inline lanes::d2 cbrt_positive_lanes(lanes::d2 x) {
+    if (!(x[0] >= 0x1p-1000 && x[0] <= 0x1p1000 && x[1] >= 0x1p-1000 && x[1] <= 0x1p1000))
+        return lanes::d2{cbrt_positive(x[0]), cbrt_positive(x[1])};
+    using u2 = std::uint64_t __attribute__((vector_size(16)));
+    const u2 bits = reinterpret_cast<u2>(x);
+    lanes::d2 y = reinterpret_cast<lanes::d2>(u2{bits[0] / 3, bits[1] / 3} + (std::uint64_t{715094163} << 32));
+    for (int it = 0; it < 2; ++it) {
+        const lanes::d2 y3 = y * y * y;
         y *= (y3 + 2 * x) / (2 * y3 + x);
     }
     return y + (x / (y * y) - y) * (1.0 / 3.0);

@@ -121,28 +121,6 @@ inline void assemble_spectral(const SymEigen3& e, const real_t s[3], real_t p, r
     sigma[2] += p;
 }
 
-// Eigenvalues of a symmetric 3x3 matrix without eigenvectors, for isotropic functions of it whose
-// spectral form sum_k s_k n_k n_k^T is then assembled from the projectors (Sylvester):
-//   n_k n_k^T = (D^2 + mu_k D + (mu_k^2 - J2) I) / (3 mu_k^2 - J2)   (D = dev A, mu_k its eigenvalues),
-// so sum_k s_k n_k n_k^T = a D^2 + b D + c I with three scalar coefficients: no eigenvectors, no
-// Jacobi rotation, no sorting. The denominators vanish for a double eigenvalue, so this is used only
-// when the eigenvalues are well separated (separated == false otherwise: use eigen_sym3).
-// Computed in the scaled deviator of eigen_sym3.cpp (same steps, same eigenvalue accuracy).
-struct SymSpectrum3 {
-    real_t value[3];   // eigenvalues of A (unordered)
-    bool separated;    // (t_2 - t_3)^2 >= 0.3 for the two closest roots t (below): projectors usable
-    real_t d[6];       // deviator of A, Voigt (scaled to max |entry| 1 only outside 1e-60 .. 1e60)
-    real_t t[3];       // its eigenvalues divided by rs = sqrt(J2(d) / 3): roots of t^3 - 3t - 2 cos3a
-    real_t rs;
-};
-// Fills s.value and, when separated, the rest; returns s.separated.
-bool spectrum_sym3(const real_t a[6], SymSpectrum3& s);
-// spectrum_sym3 of two matrices at once (the two SSE2 lanes), each result bit for bit that of
-// spectrum_sym3 (which it calls for a matrix outside its common path).
-void spectrum_sym3_pair(const real_t a0[6], const real_t a1[6], SymSpectrum3& s0, SymSpectrum3& s1);
-// sigma = sum_k sk[k] n_k n_k^T + p I for a separated spectrum (sk in the order of s.value).
-void assemble_from_projectors(const SymSpectrum3& s, const real_t sk[3], real_t p, real_t sigma[6]);
-
 // Coefficient of the linear viscous stress the solid kernels add for a law (the *MAT_181 damping
 // coefficient MU, see docs/materials/rubber.md); 0 for laws without one.
 template <class Law>

@@ -1,6 +1,7 @@
 #include "material/ogden.hpp"
 
 #include "material/fast_cbrt.hpp"
+#include "material/ogden_lanes.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -90,19 +91,10 @@ Validation OgdenParameters::validate() const {
 
 namespace {
 
-// ---- Even integer exponents alpha = 2m, 1 <= |m| <= k_max_power: no eigen-solve ----
-// The lb_k^alpha are the eigenvalues of bbar^m = J^(-2m/3) b^m (same eigenvectors), so the term's
-// deviatoric Kirchhoff stress sum_k mu (lb_k^alpha - mean) n_k n_k^T is mu J^(-2m/3) dev(b^m).
-// To keep small strains exact, b^m is carried as P_m = b^m - I (P_1 = b - I from H = F - I):
-//   b^(p+q) - I = P_p + P_q + P_p P_q,  b^-1 - I = -b^-1 (b - I) = -adj(b) (b - I) / J^2,
-// where the products are of commuting symmetric matrices (powers of b), hence symmetric.
-// The VIVA+ muscle set (alpha = 8: m = 4) costs two symmetric squarings and one cbrt.
-constexpr int k_max_power = 8;
-
-// m with alpha = 2m when alpha is an even integer with 1 <= |m| <= k_max_power, else 0.
+// m with alpha = 2m when alpha is an even integer with 1 <= |m| <= 8 (ogden_lanes.hpp), else 0.
 inline int even_power(real_t alpha) {
     const real_t m = 0.5 * alpha;
-    if (!(std::fabs(m) <= k_max_power) || m != std::trunc(m)) return 0;
+    if (!(std::fabs(m) <= 8) || m != std::trunc(m)) return 0;
     return static_cast<int>(m);
 }
 
@@ -151,142 +143,6 @@ inline bool modified_log_stretches(const SymEigen3& e, real_t lb[3]) {
     return true;
 }
 
-// ---- expm1 and log1p of the principal stretches: glibc's ----
-// Two-lane forms were tried: SLEEF's SSE4 u10 functions (libsleef-dev) cost more instructions than
-// glibc's scalar calls here (2692 against 2071 per 2-term tet element-cycle), and a hand-written
-// polynomial version, while faster (1902), re-implements what libm already provides. So the
-// scalar library functions, two at a time to keep the call sites of the vector form.
-struct v2d {
-    real_t v[2];
-    real_t operator[](int i) const { return v[i]; }
-};
-
-constexpr real_t k_expm1_max = 700;
-
-inline v2d expm1_v2(v2d x) { return {{std::expm1(x.v[0]), std::expm1(x.v[1])}}; }
-inline v2d log1p_half_v2(v2d x) { return {{0.5 * std::log1p(x.v[0]), 0.5 * std::log1p(x.v[1])}}; }
-
-// x^n for an integer n >= 0 by repeated squaring (unrolled: N is a constant).
-template <unsigned N>
-inline real_t int_power(real_t x) {
-    real_t r = 1;
-    unsigned n = N;
-    while (n) {
-        if (n & 1u) r *= x;
-        x *= x;
-        n >>= 1u;
-    }
-    return r;
-}
-
-// c = a b for commuting symmetric a, b (Voigt xx yy zz xy yz zx): c is symmetric.
-inline void sym_product(const real_t a[6], const real_t b[6], real_t c[6]) {
-    c[0] = a[0] * b[0] + a[3] * b[3] + a[5] * b[5];
-    c[1] = a[3] * b[3] + a[1] * b[1] + a[4] * b[4];
-    c[2] = a[5] * b[5] + a[4] * b[4] + a[2] * b[2];
-    c[3] = a[0] * b[3] + a[3] * b[1] + a[5] * b[4];
-    c[4] = a[3] * b[5] + a[1] * b[4] + a[4] * b[2];
-    c[5] = a[5] * b[0] + a[4] * b[3] + a[2] * b[5];
-}
-
-// r = P_p + P_q + P_p P_q = b^(p+q) - I (r may alias neither input).
-inline void combine_powers(const real_t pp[6], const real_t pq[6], real_t r[6]) {
-    sym_product(pp, pq, r);
-    for (int c = 0; c < 6; ++c) r[c] += pp[c] + pq[c];
-}
-
-// P_n = b^n - I (n = N >= 1) by repeated squaring from P_1 (or P_-1 for b^-n); N is a constant so
-// that the ladder is unrolled.
-template <unsigned N>
-inline void power_minus_identity(const real_t first[6], real_t out[6]) {
-    real_t base[6], tmp[6];
-    for (int c = 0; c < 6; ++c) base[c] = first[c];
-    unsigned n = N;
-    bool have = false;
-    while (true) {
-        if (n & 1u) {
-            if (have) {
-                combine_powers(out, base, tmp);
-                for (int c = 0; c < 6; ++c) out[c] = tmp[c];
-            } else {
-                for (int c = 0; c < 6; ++c) out[c] = base[c];
-                have = true;
-            }
-        }
-        n >>= 1u;
-        if (n == 0) break;
-        combine_powers(base, base, tmp);
-        for (int c = 0; c < 6; ++c) base[c] = tmp[c];
-    }
-}
-
-// One term's P_m (m != 0) and its scale J^(-2m/3) = t^(-2m), from inv_t2 = t^-2 (m > 0) or t2 (m < 0).
-template <unsigned N>
-[[gnu::always_inline]] inline real_t term_power(const real_t first[6], real_t scale_base, real_t p[6]) {
-    power_minus_identity<N>(first, p);
-    return int_power<N>(scale_base);
-}
-
-[[gnu::always_inline]] inline real_t term_power(unsigned n, const real_t first[6], real_t scale_base, real_t p[6]) {
-    switch (n) {
-        case 1: return term_power<1>(first, scale_base, p);
-        case 2: return term_power<2>(first, scale_base, p);
-        case 3: return term_power<3>(first, scale_base, p);
-        case 4: return term_power<4>(first, scale_base, p);
-        case 5: return term_power<5>(first, scale_base, p);
-        case 6: return term_power<6>(first, scale_base, p);
-        case 7: return term_power<7>(first, scale_base, p);
-        default: return term_power<8>(first, scale_base, p);
-    }
-}
-static_assert(k_max_power == 8, "term_power dispatches m = 1..8");
-
-// The whole evaluation for a set of even integer exponents (see above); J > 0.
-PointResult evaluate_even_powers(const Ogden& o, const Kinematics& kin, const real_t F[9], real_t dt,
-                                 const real_t* hist_n, real_t* hist_np1, real_t sigma[6]) {
-    const real_t* bm = kin.bm;  // P_1 = b - I
-    // P_-1 = b^-1 - I = -adj(b) (b - I) / J^2, needed only for negative exponents.
-    real_t pm1[6] = {0, 0, 0, 0, 0, 0};
-    bool negative = false;
-    for (int i = 0; i < o.n_terms; ++i) negative = negative || o.even_m[i] < 0;
-    if (negative) {
-        const real_t b[6] = {1 + bm[0], 1 + bm[1], 1 + bm[2], bm[3], bm[4], bm[5]};
-        const real_t adj[6] = {b[1] * b[2] - b[4] * b[4], b[0] * b[2] - b[5] * b[5], b[0] * b[1] - b[3] * b[3],
-                               b[4] * b[5] - b[3] * b[2], b[3] * b[5] - b[0] * b[4], b[3] * b[4] - b[1] * b[5]};
-        const real_t inv_j2 = 1.0 / (kin.j * kin.j);
-        sym_product(adj, bm, pm1);
-        for (real_t& c : pm1) c *= -inv_j2;
-    }
-    // J^(-2m/3) = t^(-2m), t = J^(1/3).
-    const real_t t = cbrt_positive(kin.j);
-    const real_t t2 = t * t;
-    const real_t inv_t2 = 1.0 / t2;
-    real_t tau[6] = {0, 0, 0, 0, 0, 0};  // deviatoric Kirchhoff stress
-    real_t shear_t = 0;                  // upper estimate of the current shear tangent (Kirchhoff)
-    for (int i = 0; i < o.n_terms; ++i) {
-        const int m = o.even_m[i];
-        real_t p[6];
-        const real_t scale = m > 0 ? term_power(static_cast<unsigned>(m), bm, inv_t2, p)
-                                   : term_power(static_cast<unsigned>(-m), pm1, t2, p);
-        const real_t mean = (p[0] + p[1] + p[2]) / 3.0;
-        const real_t dev[6] = {p[0] - mean, p[1] - mean, p[2] - mean, p[3], p[4], p[5]};
-        const real_t ms = o.mu[i] * scale;
-        for (int c = 0; c < 6; ++c) tau[c] += ms * dev[c];
-        // Largest lb_k^alpha = scale * (1 + largest eigenvalue of P_m), bounded rotation-invariantly
-        // by the mean plus sqrt(2/3 |dev P|^2) (exact when two stretches are equal, e.g. at F = I).
-        const real_t dev2 = dev[0] * dev[0] + dev[1] * dev[1] + dev[2] * dev[2] +
-                            2 * (dev[3] * dev[3] + dev[4] * dev[4] + dev[5] * dev[5]);
-        shear_t += 0.5 * std::fabs(o.mu[i] * o.alpha[i]) * scale * (1.0 + mean + std::sqrt(2.0 / 3.0 * dev2));
-    }
-    const real_t inv_j = 1.0 / kin.j;
-    // Volumetric: U = K (J - 1 - ln J), p = dU/dJ = K (J - 1) / J.
-    const real_t pressure = o.bulk * kin.jm1 * inv_j;
-    for (int c = 0; c < 6; ++c) sigma[c] = tau[c] * inv_j + (c < 3 ? pressure : 0.0);
-    if (o.prony.n_terms > 0) o.prony.update(F, kin.h, inv_j, dt, hist_n, hist_np1, sigma);
-    const real_t modulus = o.bulk * inv_j + 4.0 / 3.0 * (shear_t * inv_j + o.prony.instantaneous_shear());
-    return {modulus, all_finite(sigma)};
-}
-
 inline PointResult failed_point(real_t sigma[6]) {
     for (int c = 0; c < 6; ++c) sigma[c] = 0;
     return {0, false};
@@ -294,6 +150,8 @@ inline PointResult failed_point(real_t sigma[6]) {
 
 }  // namespace
 
+// The regular paths are the templates of ogden_lanes.hpp (the tet kernel runs them two elements at
+// a time); here for one point, with the eigenvector path for the rest.
 PointResult Ogden::evaluate(const real_t F[9], real_t dt, const real_t* hist_n, real_t* hist_np1,
                             real_t sigma[6]) const {
     Prepared p;
@@ -305,87 +163,70 @@ void Ogden::prepare(const real_t F[9], Prepared& p) const {
     p.kin = compute_kinematics(F);
     p.separated = false;
     if (all_even && p.kin.j > 0) return;  // the eigen-free path needs no spectrum
-    // Eigenvalues beta_k of b - I; eigenvectors (finish) only when two stretches are close (else
-    // the stress is assembled from the projectors, hyperelastic_common.hpp).
-    p.separated = spectrum_sym3(p.kin.bm, p.sp);
+    ogden_spectrum(F, p.sp);
+    p.separated = p.sp.regular;
 }
 
 void Ogden::prepare_batch(const real_t (*F)[9], Prepared* p, int n) const {
-    int pending = -1;  // an element waiting for a partner in the pair solver
+    int pending = -1;  // an element waiting for a partner: two spectra at a time, the same bits
     for (int i = 0; i < n; ++i) {
         p[i].kin = compute_kinematics(F[i]);
         p[i].separated = false;
         if (all_even && p[i].kin.j > 0) continue;
         if (pending < 0) {
             pending = i;
-        } else {
-            spectrum_sym3_pair(p[pending].kin.bm, p[i].kin.bm, p[pending].sp, p[i].sp);
-            p[pending].separated = p[pending].sp.separated;
-            p[i].separated = p[i].sp.separated;
-            pending = -1;
+            continue;
         }
+        lanes::d2 f2[9];
+        for (int k = 0; k < 9; ++k) f2[k] = lanes::pack(F[pending][k], F[i][k]);
+        OgdenSpectrum<lanes::d2> s2;
+        ogden_spectrum(f2, s2);
+        const int who[2] = {pending, i};
+        for (int l = 0; l < 2; ++l) {
+            OgdenSpectrum<real_t>& s = p[who[l]].sp;
+            for (int c = 0; c < 6; ++c) s.d[c] = s2.d[c][l];
+            for (int k = 0; k < 3; ++k) {
+                s.t[k] = s2.t[k][l];
+                s.beta[k] = s2.beta[k][l];
+            }
+            s.rs = s2.rs[l];
+            s.j = s2.j[l];
+            s.jm1 = s2.jm1[l];
+            s.regular = s2.regular[l] != 0;
+            p[who[l]].separated = s.regular;
+        }
+        pending = -1;
     }
-    if (pending >= 0) p[pending].separated = spectrum_sym3(p[pending].kin.bm, p[pending].sp);
+    if (pending >= 0) prepare(F[pending], p[pending]);
 }
 
 PointResult Ogden::finish(const real_t F[9], const Prepared& pre, real_t dt, const real_t* hist_n,
                           real_t* hist_np1, real_t sigma[6]) const {
     const Kinematics& kin = pre.kin;
-    if (all_even && kin.j > 0) return evaluate_even_powers(*this, kin, F, dt, hist_n, hist_np1, sigma);
-    const SymSpectrum3& sp = pre.sp;
-    SymEigen3 e;
-    const bool separated = pre.separated;
-    if (!separated) e = eigen_sym3(kin.bm);
-    const real_t* beta = separated ? sp.value : e.value;
-    // A NaN fails one of the tests.
-    for (int k = 0; k < 3; ++k)
-        if (!(beta[k] > -1.0) || !(beta[k] < 1e300)) return failed_point(sigma);
-    if (!(kin.j > 0)) return failed_point(sigma);
-    // ln lb_k = log1p(beta_k) / 2 - mean (see modified_log_stretches), two lanes at a time.
-    const v2d l01 = log1p_half_v2(v2d{{beta[0], beta[1]}});
-    const real_t l2 = 0.5 * std::log1p(beta[2]);
-    const real_t lmean = (l01[0] + l01[1] + l2) / 3.0;
-    const real_t lb[3] = {l01[0] - lmean, l01[1] - lmean, l2 - lmean};
-    // x_ik = lb_k^alpha_i - 1 = expm1(alpha_i ln lb_k), all terms and stretches two at a time.
-    real_t x[3 * k_max_ogden_terms + 1];
-    const int nx = 3 * n_terms;
-    real_t amax = 0;
-    for (int i = 0; i < n_terms; ++i) {
-        amax = std::max(amax, std::fabs(alpha[i]));
-        for (int k = 0; k < 3; ++k) x[3 * i + k] = alpha[i] * lb[k];
+    real_t modulus = 0;
+    real_t x[3 * k_max_ogden_terms];
+    if (all_even && kin.j > 0) {
+        ogden_even_stress(*this, kin.bm, kin.jm1, kin.j, sigma, modulus);
+    } else if (pre.separated && ogden_stretch_powers(*this, pre.sp.beta, x)) {
+        ogden_stress(*this, pre.sp, x, sigma, modulus);
+    } else {
+        // Two stretches close (or equal), or none at all: the eigenvectors (eigen_sym3), the same
+        // stretch powers and principal stresses.
+        const SymEigen3 e = eigen_sym3(kin.bm);
+        for (int k = 0; k < 3; ++k)  // a NaN fails one of the tests
+            if (!(e.value[k] > -1.0) || !(e.value[k] < 1e300)) return failed_point(sigma);
+        if (!(kin.j > 0) || !ogden_stretch_powers(*this, e.value, x)) return failed_point(sigma);
+        real_t tau[3], shear_t;
+        ogden_principal_kirchhoff(*this, x, tau, shear_t);
+        const real_t inv_j = 1.0 / kin.j;
+        const real_t s[3] = {tau[0] * inv_j, tau[1] * inv_j, tau[2] * inv_j};
+        // Volumetric: U = K (J - 1 - ln J), p = dU/dJ = K (J - 1) / J.
+        assemble_spectral(e, s, bulk * kin.jm1 * inv_j, sigma);
+        // Dilatational tangent of the Cauchy pressure, dp/d ln J = K / J (stiffens in compression).
+        modulus = bulk * inv_j + 4.0 / 3.0 * (shear_t * inv_j + prony.instantaneous_shear());
     }
-    x[nx] = 0;  // pad of an odd count
-    if (amax * std::max(std::fabs(lb[0]), std::max(std::fabs(lb[1]), std::fabs(lb[2]))) <= k_expm1_max) {
-        for (int j = 0; j < nx; j += 2) {
-            const v2d r = expm1_v2(v2d{{x[j], x[j + 1]}});
-            x[j] = r[0];
-            x[j + 1] = r[1];
-        }
-    } else {  // beyond the range of expm1_v2 (overflowing stretches): the library function
-        for (int j = 0; j < nx; ++j) x[j] = std::expm1(x[j]);
-    }
-    // Deviatoric principal Kirchhoff stress: sum_i mu_i (lb_k^a_i - mean_m lb_m^a_i), formed from
-    // expm1 so that the O(strain) differences are exact at small strain.
-    real_t tau[3] = {0, 0, 0};
-    real_t shear_t = 0;  // upper estimate of the current shear tangent (Kirchhoff)
-    for (int i = 0; i < n_terms; ++i) {
-        const real_t x0 = x[3 * i], x1 = x[3 * i + 1], x2 = x[3 * i + 2];
-        const real_t mean = (x0 + x1 + x2) / 3.0;
-        tau[0] += mu[i] * (x0 - mean);
-        tau[1] += mu[i] * (x1 - mean);
-        tau[2] += mu[i] * (x2 - mean);
-        shear_t += 0.5 * std::fabs(mu[i] * alpha[i]) * (1.0 + std::max(x0, std::max(x1, x2)));
-    }
-    const real_t inv_j = 1.0 / kin.j;
-    const real_t s[3] = {tau[0] * inv_j, tau[1] * inv_j, tau[2] * inv_j};
-    // Volumetric: U = K (J - 1 - ln J), p = dU/dJ = K (J - 1) / J.
-    const real_t p = bulk * kin.jm1 * inv_j;
-    if (separated) assemble_from_projectors(sp, s, p, sigma);
-    else assemble_spectral(e, s, p, sigma);
-    if (prony.n_terms > 0) prony.update(F, kin.h, inv_j, dt, hist_n, hist_np1, sigma);
-    // Dilatational tangent of the Cauchy pressure, dp/d ln J = K / J (stiffens in compression).
-    const real_t m = bulk * inv_j + 4.0 / 3.0 * (shear_t * inv_j + prony.instantaneous_shear());
-    return {m, all_finite(sigma)};
+    if (prony.n_terms > 0) prony.update(F, kin.h, 1.0 / kin.j, dt, hist_n, hist_np1, sigma);
+    return {modulus, all_finite(sigma)};
 }
 
 real_t Ogden::strain_energy(const real_t F[9]) const {

@@ -26,6 +26,7 @@
 
 #include "core/types.hpp"
 #include "material/hyperelastic_common.hpp"
+#include "material/lanes.hpp"
 #include "material/viscoelastic.hpp"
 
 namespace myodyn::material {
@@ -77,6 +78,18 @@ struct OgdenParameters {
     Validation validate() const;
 };
 
+// Stage 1 of the general path (ogden_lanes.hpp, ogden_spectrum): the spectrum of b - I, for one
+// point or two lanes.
+template <class T>
+struct OgdenSpectrum {
+    T d[6];     // deviator of b - I (Voigt)
+    T t[3];     // its eigenvalues / rs: roots of t^3 - 3t - 2 cos3
+    T rs;       // sqrt(J2(d) / 3)
+    T beta[3];  // eigenvalues of b - I
+    T j, jm1;   // J and J - 1
+    lanes::mask_t<T> regular;
+};
+
 struct Ogden {
     int n_terms = 0;                        // active (mu, alpha) pairs
     real_t mu[k_max_ogden_terms] = {};      // stress
@@ -107,11 +120,11 @@ struct Ogden {
     // evaluate(F), bit for bit.
     struct Prepared {
         Kinematics kin;
-        SymSpectrum3 sp;         // general path: the spectrum of b - I, valid when separated
-        bool separated = false;
+        OgdenSpectrum<real_t> sp;  // general path: the spectrum of b - I, valid when separated
+        bool separated = false;    // sp.regular: the projectors are usable
     };
     void prepare(const real_t F[9], Prepared& p) const;
-    // prepare of n elements, the spectra two at a time (spectrum_sym3_pair): the same results.
+    // prepare of n elements, the spectra two at a time (two lanes): the same results.
     void prepare_batch(const real_t (*F)[9], Prepared* p, int n) const;
     PointResult finish(const real_t F[9], const Prepared& pre, real_t dt, const real_t* hist_n, real_t* hist_np1,
                        real_t sigma[6]) const;

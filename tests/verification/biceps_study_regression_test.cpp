@@ -97,10 +97,25 @@ TEST(BicepsStudyRegression, CoarseStudyMatchesTheReferenceAndThePapersTrends) {
         EXPECT_EQ(num(a, "activation"), num(b, "activation")) << what;
         EXPECT_EQ(a.at("status"), b.at("status")) << what;
         if (b.at("status") != "normal") continue;
+        // Tolerances. The runs are deterministic, so they only have to absorb round-off changes of
+        // the kernels (an optimisation that reorders a sum), and that is what they were measured
+        // against (the pair-wise Ogden tet kernel of session 9 against the one before):
+        // - shortening and the impacts: within 1e-4, except
+        // - the paper's F/d at the maximum and the peak force: F is the ball's deceleration at the
+        //   output sample of maximum indentation (central differences over +-0.3 ms), so a round-off
+        //   change that moves the maximum by one sample changes it by ~7e-4 (a = 0.2): 2e-3;
+        // - lengthening (negative peak stress: the force-velocity term is a source, not a damper,
+        //   docs/materials/mat156.md) is chaotic: a 5e-13 mm difference at 1 ms grows ~100-fold per
+        //   ms and reaches the millimetre by 7 ms, so round-off moved the peaks by up to 3.4 % and
+        //   0.5 ms: 5 % and 0.6 ms. Its trend with activation is asserted below as for the others.
+        const bool chaotic = b.at("kind") == "lengthening";
         for (const char* key : {"peak_displacement_mm", "stiffness_kn_per_mm", "secant_stiffness_kn_per_mm",
-                                "peak_force_kn", "rebound_speed_mm_per_ms"})
-            EXPECT_NEAR(num(a, key), num(b, key), 1e-4 * std::fabs(num(b, key)) + 1e-12) << what << " " << key;
-        EXPECT_NEAR(num(a, "peak_time_ms"), num(b, "peak_time_ms"), 0.15) << what;
+                                "peak_force_kn", "rebound_speed_mm_per_ms"}) {
+            const std::string k = key;
+            const double rel = chaotic ? 5e-2 : (k == "stiffness_kn_per_mm" || k == "peak_force_kn") ? 2e-3 : 1e-4;
+            EXPECT_NEAR(num(a, key), num(b, key), rel * std::fabs(num(b, key)) + 1e-12) << what << " " << key;
+        }
+        EXPECT_NEAR(num(a, "peak_time_ms"), num(b, "peak_time_ms"), chaotic ? 0.6 : 0.15) << what;
         EXPECT_NEAR(num(a, "energy_error"), num(b, "energy_error"), 1e-4 + 1e-2 * std::fabs(num(b, "energy_error")))
             << what;
     }
