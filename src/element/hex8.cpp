@@ -14,6 +14,7 @@
 #include "material/hyperelastic_rubber.hpp"
 #include "material/mooney_rivlin.hpp"
 #include "material/ogden.hpp"
+#include "material/ogden_lanes.hpp"
 #include "material/simplified_rubber.hpp"
 
 namespace myodyn::element {
@@ -101,14 +102,6 @@ real_t hourglass_stiffness(const HourglassControl& hg, real_t shear, real_t volu
     real_t bb = 0;
     for (int a = 0; a < 8; ++a) bb += B[a][0] * B[a][0] + B[a][1] * B[a][1] + B[a][2] * B[a][2];
     return (7.0 / 216.0) * hg.qm * shear * bb / volume;
-}
-
-// Stiffness coefficient k = (7/216) QM G V sum_a |b_a|^2 from the dV/dc_k: sum_a |B_a|^2 =
-// 1/8 sum_k |G_k|^2 (the s_k are orthogonal with sum_a s_ka s_la = 8 delta_kl).
-real_t hourglass_stiffness_g(const HourglassControl& hg, real_t shear, real_t volume, const real_t G[6][3]) {
-    real_t gg = 0;
-    for (int k = 0; k < 6; ++k) gg += G[k][0] * G[k][0] + G[k][1] * G[k][1] + G[k][2] * G[k][2];
-    return (7.0 / 216.0) * hg.qm * shear * (0.125 * gg) / volume;
 }
 
 // y = A x for a 3 x 3 A.
@@ -284,22 +277,274 @@ HexRangeResult hex8_elastic_forces(const ElementBlock& block, const material::El
 // only reassociated (round-off).
 namespace {
 
-// F = sum_k c_k (x) G0_k / V0 of one element from its current coefficients c and cached G0: the
-// kernel's batch pass and its element body use this one function, so both see the same F.
-inline void hex_deformation_gradient(const real_t (*c)[3], const real_t (*G0)[3], real_t inv_vol0, real_t F[9]) {
+// ---- Total-Lagrangian hex8 ELFORM 1 with a hyperelastic law ----
+// The element body is written once for T = real_t and T = lanes::d2 (two elements in the two lanes
+// of a register, material/lanes.hpp): Ogden without Prony terms runs two elements at a time, every
+// element with the same bits whichever partner it had; other laws (and elements off the Ogden
+// regular path: close stretches, inverted, non-finite) run one at a time through the same body.
+
+template <class T>
+inline void lane_mat_vec(const T A[3][3], const T x[3], T y[3]) {
+    for (int i = 0; i < 3; ++i) y[i] = A[i][0] * x[0] + A[i][1] * x[1] + A[i][2] * x[2];
+}
+
+// F = sum_k c_k (x) G0_k / V0 from the current coefficients c and the reference G0.
+template <class T>
+inline void hex_deformation_gradient(const T (*c)[3], const T (*G0)[3], T inv_vol0, T F[9]) {
     for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j) {
-            real_t a = 0;
-            for (int k = 0; k < 6; ++k) a += c[k + 1][i] * G0[k][j];
+            T a = T{};
+            for (int k = 0; k < 6; ++k) a = a + c[k + 1][i] * G0[k][j];
             F[3 * i + j] = a * inv_vol0;
         }
 }
 
-// Laws split into prepare/finish (material/ogden.hpp) run prepare over a batch of elements first
-// (with the set-up cache of reference terms and non-even exponents; otherwise per element).
-template <class Law>
-constexpr bool k_hex_batched = std::is_same_v<Law, material::Ogden>;
-constexpr index_t k_hex_batch = 16;
+inline real_t cbrt_library(real_t x) { return std::cbrt(x); }
+inline lanes::d2 cbrt_library(lanes::d2 x) { return lanes::d2{std::cbrt(x[0]), std::cbrt(x[1])}; }
+inline bool any_lane(bool m) { return m; }
+inline bool any_lane(lanes::m2 m) { return (m[0] | m[1]) != 0; }
+
+template <class T>
+struct HexLanes;
+template <>
+struct HexLanes<real_t> {
+    static constexpr int width = 1;
+};
+template <>
+struct HexLanes<lanes::d2> {
+    static constexpr int width = 2;
+};
+inline real_t lane_at(const real_t* const* p, std::size_t k, real_t) { return p[0][k]; }
+inline lanes::d2 lane_at(const real_t* const* p, std::size_t k, lanes::d2) { return lanes::d2{p[0][k], p[1][k]}; }
+
+struct HexContext {
+    const index_t* nodes;
+    const real_t *x, *v, *x0, *cache, *reference, *stress, *bulk_q;
+    const HourglassControl* hg;
+    real_t dt, density, shear, q1, q2, mu_v;
+    bool stiffness, orthogonal, diagonal_qc;
+};
+
+template <class T>
+struct HexLaneOut {
+    T s[6], q, f[24], dt, work, damping, hourglass;
+    Failure why = Failure::none;  // one lane (T = real_t): why the mask is false
+    real_t value = 0;
+};
+
+// One element (T = real_t) or two (T = d2) from e: material(F, s, wave_modulus) -> mask gives the
+// stress. T = d2 needs the reference cache and a law without viscous damping (MU).
+template <class T, class Material>
+lanes::mask_t<T> hex_hyper_body(const HexContext& cx, index_t e, lanes::mask_t<T> material_ok, Material&& material,
+                                HexLaneOut<T>& out) {
+    constexpr int w = HexLanes<T>::width;
+    const real_t dt = cx.dt, half_dt = 0.5 * dt;
+    const T zero{};
+    const real_t *xp[8][w], *vp[8][w], *refp[w], *volp[w], *sp[w], *qp[w];
+    for (int l = 0; l < w; ++l) {
+        const std::size_t ue = us(e + l);
+        const index_t* conn = cx.nodes + 8 * ue;
+        for (int a = 0; a < 8; ++a) {
+            xp[a][l] = cx.x + 3 * us(conn[a]);
+            vp[a][l] = cx.v + 3 * us(conn[a]);
+        }
+        refp[l] = cx.cache != nullptr ? cx.cache + k_hex_cache * ue : nullptr;
+        volp[l] = cx.reference + ue;
+        sp[l] = cx.stress + 6 * ue;
+        qp[l] = cx.bulk_q + ue;
+    }
+    T p[8][3], vel[8][3];
+    for (int a = 0; a < 8; ++a)
+        for (int j = 0; j < 3; ++j) {
+            p[a][j] = lane_at(xp[a], us(j), zero);
+            vel[a][j] = lane_at(vp[a], us(j), zero);
+        }
+    // Reference terms: from the set-up cache or computed here (the same function either way).
+    T G0[6][3], h0[4][3], vol0;
+    if constexpr (w == 1) {
+        real_t ref_local[k_hex_cache];
+        const real_t* ref = refp[0];
+        if (ref != nullptr) {
+            vol0 = *volp[0];
+        } else {
+            real_t X[8][3], c0[8][3], B0[8][3];
+            gather_reference(cx.x0, cx.nodes + 8 * us(e), X);
+            hex_reference_terms(X, ref_local);
+            hex_coefficients(X, c0);
+            vol0 = hex_uniform_gradient(c0, B0);
+            ref = ref_local;
+        }
+        for (int k = 0; k < 6; ++k)
+            for (int j = 0; j < 3; ++j) G0[k][j] = ref[3 * k + j];
+        for (int al = 0; al < 4; ++al)
+            for (int j = 0; j < 3; ++j) h0[al][j] = ref[18 + 3 * al + j];
+    } else {
+        for (int k = 0; k < 6; ++k)
+            for (int j = 0; j < 3; ++j) G0[k][j] = lane_at(refp, us(3 * k + j), zero);
+        for (int al = 0; al < 4; ++al)
+            for (int j = 0; j < 3; ++j) h0[al][j] = lane_at(refp, us(18 + 3 * al + j), zero);
+        vol0 = lane_at(volp, 0, zero);
+    }
+    const T inv_vol0 = 1.0 / vol0;
+
+    T c[8][3], cv[8][3];
+    hex_coefficients(p, c);
+    hex_coefficients(vel, cv);
+    // F = sum_k c_k (x) G0_k / V0 and Fdot = sum_k cv_k (x) G0_k / V0 (the volume averages).
+    T F[9], Fd[9];
+    hex_deformation_gradient(c, G0, inv_vol0, F);
+    hex_deformation_gradient(cv, G0, inv_vol0, Fd);
+
+    T G[6][3];
+    const T vol = hex_volume_derivatives(c, G);
+    auto ok = lanes::both(material_ok, lanes::both(vol > 0.0, vol < std::numeric_limits<real_t>::infinity()));
+    if constexpr (w == 1) {
+        if (!ok) {
+            out.why = std::isfinite(vol) ? Failure::negative_volume : Failure::not_finite;
+            out.value = vol;
+            return false;
+        }
+    } else if (!any_lane(ok)) {
+        return ok;
+    }
+    T s_old[6], s[6], wave_modulus;
+    for (int k = 0; k < 6; ++k) s_old[k] = lane_at(sp, us(k), zero);
+    ok = lanes::both(ok, material(F, s, wave_modulus));
+    for (int k = 0; k < 6; ++k) ok = lanes::both(ok, lanes::abs(s[k]) < std::numeric_limits<real_t>::infinity());
+    if constexpr (w == 1) {
+        if (!ok) {
+            out.why = Failure::not_finite;
+            out.value = vol;
+            return false;
+        }
+    }
+
+    // Rates on the mid-step geometry: M = V(n+1/2) L = sum_k cv_k (x) Gm_k; the work
+    // V(n+1/2) sigma : dt sym(L) = sigma : dt sym(M) needs no division.
+    T cm[8][3], Gm[6][3];
+    for (int k = 0; k < 8; ++k)
+        for (int j = 0; j < 3; ++j) cm[k][j] = c[k][j] - half_dt * cv[k][j];
+    const T vol_mid = hex_volume_derivatives(cm, Gm);
+    T M[3][3];
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) {
+            T a = T{};
+            for (int k = 0; k < 6; ++k) a = a + cv[k + 1][i] * Gm[k][j];
+            M[i][j] = a;
+        }
+    T dev[6], w_unused[3];  // dev = V(n+1/2) dt sym(L)
+    rate_increments(M, dt, dev, w_unused);
+    const T tr_m = M[0][0] + M[1][1] + M[2][2];
+
+    // Wave speed, length, bulk viscosity and step (solid_bulk_viscosity, lane by lane).
+    const T ref_vol = lane_at(volp, 0, zero);
+    const T rho = cx.density * ref_vol / vol;
+    const T cs = lanes::sqrt(lanes::max(wave_modulus, zero) / rho);
+    const T len = vol / hex_max_face_area(p);
+    T q = zero, qdt = cx.mu_v > 0 ? cx.mu_v * cs : zero;
+    if (dt > 0) {
+        const T tr_rate = tr_m / vol_mid;
+        const auto compressing = tr_rate < 0.0;
+        if (any_lane(compressing)) {
+            const T l = material::cbrt_positive_lanes(lanes::select(compressing, vol, zero + 1.0));
+            q = lanes::select(compressing, rho * l * (cx.q1 * l * tr_rate * tr_rate - cx.q2 * cs * tr_rate), zero);
+            qdt = lanes::select(compressing, qdt + (cx.q2 * cs + cx.q1 * len * (-tr_rate)), qdt);
+        }
+    }
+    out.dt = len / (qdt + lanes::sqrt(qdt * qdt + cs * cs));
+    out.work = trapezoid_work(s_old, s, dev);
+    // Viscous damping sv = MU rho c L D with D = dev / (dt V(n+1/2)); dissipation sv : dev.
+    T sv[6] = {zero, zero, zero, zero, zero, zero};
+    T damping = zero;
+    if constexpr (w == 1)
+        if (cx.mu_v > 0 && dt > 0) damping = solid_viscous_stress(cx.mu_v, rho, cs, len, dt * vol_mid, dev, sv);
+    out.damping = damping + -0.5 * (lane_at(qp, 0, zero) + q) * dt * tr_m;
+    out.q = q;
+    for (int k = 0; k < 6; ++k) out.s[k] = s[k];
+
+    // T = sigma cof(F): T B0_a = V0 P b0_a, the exact derivative of V0 W(F) (P = J sigma F^-T).
+    const T cof[3][3] = {{F[4] * F[8] - F[5] * F[7], F[5] * F[6] - F[3] * F[8], F[3] * F[7] - F[4] * F[6]},
+                         {F[2] * F[7] - F[1] * F[8], F[0] * F[8] - F[2] * F[6], F[1] * F[6] - F[0] * F[7]},
+                         {F[1] * F[5] - F[2] * F[4], F[2] * F[3] - F[0] * F[5], F[0] * F[4] - F[1] * F[3]}};
+    const T S[3][3] = {{s[0], s[3], s[5]}, {s[3], s[1], s[4]}, {s[5], s[4], s[2]}};
+    T Tm[3][3];
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) Tm[i][j] = S[i][0] * cof[0][j] + S[i][1] * cof[1][j] + S[i][2] * cof[2][j];
+    // -(Qc) multiplies the current G_k: bulk viscosity q I minus the viscous damping stress.
+    T Qc[3][3] = {{q - sv[0], -sv[3], -sv[5]}, {-sv[3], q - sv[1], -sv[4]}, {-sv[5], -sv[4], q - sv[2]}};
+    T W[8][3];
+    for (auto& row : W) row[0] = row[1] = row[2] = zero;
+    T e_hg = zero;  // the element's hourglass work
+
+    const HourglassControl& hg = *cx.hg;
+    if (cx.stiffness) {
+        // Total form: Q = k q, q_alpha = sum_a x_a gamma0_alpha,a = 8 (c_(4+alpha) - F h_alpha);
+        // energy 1/2 k |q|^2, its change over the step k (q - dq/2) . dq exactly.
+        // k = (7/216) QM G V0 sum_a |b0_a|^2 with sum_a |B0_a|^2 = 1/8 sum_k |G0_k|^2.
+        T gg = zero;
+        for (int k = 0; k < 6; ++k) gg = gg + (G0[k][0] * G0[k][0] + G0[k][1] * G0[k][1] + G0[k][2] * G0[k][2]);
+        const T kh = (7.0 / 216.0) * hg.qm * cx.shear * (0.125 * gg) / vol0;
+        for (int al = 0; al < 4; ++al) {
+            T fh[3], fdh[3];
+            for (int i = 0; i < 3; ++i) {
+                fh[i] = F[3 * i] * h0[al][0] + F[3 * i + 1] * h0[al][1] + F[3 * i + 2] * h0[al][2];
+                fdh[i] = Fd[3 * i] * h0[al][0] + Fd[3 * i + 1] * h0[al][1] + Fd[3 * i + 2] * h0[al][2];
+            }
+            for (int i = 0; i < 3; ++i) {
+                const T qa = 8.0 * (c[4 + al][i] - fh[i]);
+                const T dq = dt * 8.0 * (cv[4 + al][i] - fdh[i]);
+                e_hg = e_hg + kh * (qa - 0.5 * dq) * dq;
+                const T Q = kh * qa;
+                W[4 + al][i] = W[4 + al][i] + 8.0 * Q;
+                for (int j = 0; j < 3; ++j) Tm[i][j] = Tm[i][j] - 8.0 * inv_vol0 * Q * h0[al][j];
+            }
+        }
+    } else {
+        // Viscous: Q = a_h qdot with qdot_alpha = sum_a v_a g_alpha,a on the current
+        // configuration, g = Gamma (IHQ 1) or gamma = Gamma - 8 (c_(4+alpha) . B_a) / V (IHQ 2, 3):
+        // qdot_alpha = 8 (cv_(4+alpha) - N c_(4+alpha) / V), N = sum_k cv_k (x) G_k = sum_a v_a (x) B_a.
+        T N[3][3];
+        for (auto& row : N) row[0] = row[1] = row[2] = zero;
+        if (cx.orthogonal)
+            for (int i = 0; i < 3; ++i)
+                for (int j = 0; j < 3; ++j)
+                    for (int k = 0; k < 6; ++k) N[i][j] = N[i][j] + cv[k + 1][i] * G[k][j];
+        const T inv_vol = 1.0 / vol;
+        const T ah = 0.25 * hg.qm * rho * cs * cbrt_library(vol * vol);
+        T q2 = zero;
+        for (int al = 0; al < 4; ++al) {
+            T nh[3] = {zero, zero, zero};
+            if (cx.orthogonal) lane_mat_vec(N, c[4 + al], nh);
+            for (int i = 0; i < 3; ++i) {
+                const T qd = 8.0 * (cv[4 + al][i] - nh[i] * inv_vol);
+                q2 = q2 + qd * qd;
+                const T Q = ah * qd;
+                W[4 + al][i] = W[4 + al][i] + 8.0 * Q;
+                if (cx.orthogonal)
+                    for (int j = 0; j < 3; ++j) Qc[i][j] = Qc[i][j] + 8.0 * inv_vol * Q * c[4 + al][j];
+            }
+        }
+        e_hg = ah * q2 * dt;
+    }
+    out.hourglass = e_hg;
+    if (cx.diagonal_qc) {
+        const T qq = Qc[0][0];
+        for (int k = 0; k < 6; ++k) {
+            T a[3];
+            lane_mat_vec(Tm, G0[k], a);
+            for (int i = 0; i < 3; ++i) W[k + 1][i] = W[k + 1][i] + (a[i] - qq * G[k][i]);
+        }
+    } else {
+        for (int k = 0; k < 6; ++k) {
+            T a[3], b[3];
+            lane_mat_vec(Tm, G0[k], a);
+            lane_mat_vec(Qc, G[k], b);
+            for (int i = 0; i < 3; ++i) W[k + 1][i] = W[k + 1][i] + (a[i] - b[i]);
+        }
+    }
+    hex_synthesis<false>(W, out.f);
+    return ok;
+}
 
 }  // namespace
 
@@ -308,220 +553,134 @@ HexRangeResult hex8_hyperelastic_forces(const ElementBlock& block, const Law& la
                                         BlockState& bs, const HexArrays& arrays, const StepInput& in, index_t e0,
                                         index_t e1, real_t* corner_force, real_t* elem_dt) {
     HexRangeResult r;
-    const real_t dt = in.dt, half_dt = 0.5 * dt;
     const std::size_t hs = static_cast<std::size_t>(law.history_size());
     const real_t* cache =
         bs.grad0.size() == k_hex_cache * us(block.n_elements) && block.n_elements > 0 ? bs.grad0.data() : nullptr;
-    const bool stiffness = hg.stiffness(), orthogonal = hg.orthogonal();
     const real_t mu_v = material::viscous_damping_coefficient(law);  // *MAT_181 MU, else 0
-    const real_t* x = in.x;
-    const real_t* v = in.v;
-    // Hoisted out of the loop: the stores through real_t* below could alias them otherwise.
-    const index_t* nodes = block.nodes.data();
-    const real_t* reference = bs.reference.data();
+    HexContext cx{block.nodes.data(), in.x, in.v, arrays.x0, cache, bs.reference.data(), bs.stress.data(),
+                  bs.bulk_q.data(), &hg, in.dt, law.density, law.shear, in.bulk_q1, in.bulk_q2, mu_v,
+                  hg.stiffness(), hg.orthogonal(),
+                  // Without viscous damping and with the stiffness form (or IHQ 1) the stress multiplying
+                  // G_k is q I: q G_k instead of a 3 x 3 product (the same numbers).
+                  !(mu_v > 0) && (hg.stiffness() || !hg.orthogonal())};
     real_t* stress = bs.stress.data();
     real_t* bulk_q = bs.bulk_q.data();
     real_t* history = bs.history.data();
     real_t* hg_energy = arrays.hourglass_energy;
-    const real_t density = law.density, shear = law.shear, bulk_q1 = in.bulk_q1, bulk_q2 = in.bulk_q2;
-    // Without viscous damping and with the stiffness form (or IHQ 1) the current-configuration
-    // stress multiplying G_k is q I: q G_k instead of a 3 x 3 product (the same numbers).
-    const bool diagonal_qc = !(mu_v > 0) && (stiffness || !orthogonal);
-    // Only the general Ogden path gains (its spectra overlap); the even-power path has no spectrum,
-    // and the second gather of a batch pass costs it more than it saves (measured).
-    bool batched = false;
-    if constexpr (k_hex_batched<Law>) batched = cache != nullptr && !law.all_even;
-    [[maybe_unused]] typename std::conditional_t<k_hex_batched<Law>, material::Ogden::Prepared, char> prepared[k_hex_batch];
-    [[maybe_unused]] real_t batch_f[k_hex_batch][9];
-    for (index_t b0 = e0; b0 < e1; b0 += batched ? k_hex_batch : e1 - e0) {
-    const index_t b1 = batched ? std::min(e1, b0 + k_hex_batch) : e1;
-    if constexpr (k_hex_batched<Law>) {
-        if (batched) {
-            for (index_t e = b0; e < b1; ++e) {
-                const std::size_t ue = us(e);
-                const index_t* conn = nodes + 8 * ue;
-                real_t p[8][3], c[8][3];
-                for (int a = 0; a < 8; ++a)
-                    for (int j = 0; j < 3; ++j) p[a][j] = x[3 * us(conn[a]) + us(j)];
-                hex_coefficients(p, c);
-                const real_t* ref = cache + k_hex_cache * ue;
-                hex_deformation_gradient(c, reinterpret_cast<const real_t(*)[3]>(ref), 1.0 / reference[ue],
-                                         batch_f[e - b0]);
-            }
-            law.prepare_batch(batch_f, prepared, static_cast<int>(b1 - b0));
-        }
-    }
-    for (index_t e = b0; e < b1; ++e) {
+    // One element through the body with the law's own evaluation (any law; the fallback of the pairs).
+    auto single = [&](index_t e) {
         const std::size_t ue = us(e);
-        const index_t* conn = nodes + 8 * ue;
-        real_t* f = corner_force + 24 * ue;
-        real_t p[8][3], vel[8][3];
-        for (int a = 0; a < 8; ++a) {
-            const real_t* xa = x + 3 * us(conn[a]);
-            const real_t* va = v + 3 * us(conn[a]);
-            for (int j = 0; j < 3; ++j) {
-                p[a][j] = xa[j];
-                vel[a][j] = va[j];
-            }
-        }
-        // Reference terms: from the set-up cache or computed here (the same function either way).
-        real_t ref_local[k_hex_cache];
-        const real_t* ref = ref_local;
-        real_t vol0;
-        if (cache != nullptr) {
-            ref = cache + k_hex_cache * ue;
-            vol0 = reference[ue];
-        } else {
-            real_t X[8][3], c0[8][3], B0[8][3];
-            gather_reference(arrays.x0, conn, X);
-            hex_reference_terms(X, ref_local);
-            hex_coefficients(X, c0);
-            vol0 = hex_uniform_gradient(c0, B0);
-        }
-        const real_t(*G0)[3] = reinterpret_cast<const real_t(*)[3]>(ref);       // (6 x 3)
-        const real_t(*h0)[3] = reinterpret_cast<const real_t(*)[3]>(ref + 18);  // (4 x 3)
-        const real_t inv_vol0 = 1.0 / vol0;
-
-        real_t c[8][3], cv[8][3];
-        hex_coefficients(p, c);
-        hex_coefficients(vel, cv);
-        // F = sum_k c_k (x) G0_k / V0 and Fdot = sum_k cv_k (x) G0_k / V0 (the volume averages).
-        real_t F_local[9], Fd[9];
-        const real_t* F = F_local;
-        if (batched) F = batch_f[e - b0];
-        else hex_deformation_gradient(c, G0, inv_vol0, F_local);
-        hex_deformation_gradient(cv, G0, inv_vol0, Fd);
-
-        real_t G[6][3];
-        const real_t vol = hex_volume_derivatives(c, G);
-        if (!(vol > 0) || !std::isfinite(vol)) {
-            fail_element(r, std::isfinite(vol) ? Failure::negative_volume : Failure::not_finite, e, vol, f, elem_dt);
-            continue;
-        }
-        real_t* s = stress + 6 * ue;
-        const real_t s_old[6] = {s[0], s[1], s[2], s[3], s[4], s[5]};
         real_t* hist = hs > 0 ? history + hs * ue : nullptr;
-        material::PointResult pr;
-        if constexpr (k_hex_batched<Law>) {
-            pr = batched ? law.finish(F, prepared[e - b0], dt, hist, hist, s) : law.evaluate(F, dt, hist, hist, s);
-        } else {
-            pr = law.evaluate(F, dt, hist, hist, s);
+        HexLaneOut<real_t> o;
+        const bool ok = hex_hyper_body(cx, e, true, [&](const real_t F[9], real_t s[6], real_t& m) {
+            const material::PointResult pr = law.evaluate(F, in.dt, hist, hist, s);
+            m = pr.wave_modulus;
+            return pr.ok;
+        }, o);
+        if (!ok) {
+            fail_element(r, o.why, e, o.value, corner_force + 24 * ue, elem_dt);
+            return;
         }
-        if (!pr.ok) {
-            fail_element(r, Failure::not_finite, e, vol, f, elem_dt);
-            continue;
+        for (int k = 0; k < 6; ++k) stress[6 * ue + us(k)] = o.s[k];
+        bulk_q[ue] = o.q;
+        for (int k = 0; k < 24; ++k) corner_force[24 * ue + us(k)] = o.f[k];
+        elem_dt[ue] = o.dt;
+        r.internal_work += o.work;
+        r.damping_work += o.damping;
+        r.hourglass_work += o.hourglass;
+        if (hg_energy != nullptr) hg_energy[ue] += o.hourglass;
+        r.dt_min = std::min(r.dt_min, o.dt);
+    };
+    // A lane of a pair: its results, or the element alone when the lane left the regular path.
+    auto commit = [&](index_t e, bool ok, const HexLaneOut<lanes::d2>& o, int l) {
+        if (!ok) {
+            single(e);
+            return;
         }
-
-        // Rates on the mid-step geometry: M = V(n+1/2) L = sum_k cv_k (x) Gm_k; the work
-        // V(n+1/2) sigma : dt sym(L) = sigma : dt sym(M) needs no division.
-        real_t cm[8][3], Gm[6][3];
-        for (int k = 0; k < 8; ++k)
-            for (int j = 0; j < 3; ++j) cm[k][j] = c[k][j] - half_dt * cv[k][j];
-        const real_t vol_mid = hex_volume_derivatives(cm, Gm);
-        real_t M[3][3];
-        for (int i = 0; i < 3; ++i)
-            for (int j = 0; j < 3; ++j) {
-                real_t a = 0;
-                for (int k = 0; k < 6; ++k) a += cv[k + 1][i] * Gm[k][j];
-                M[i][j] = a;
-            }
-        real_t dev[6], w_unused[3];  // dev = V(n+1/2) dt sym(L)
-        rate_increments(M, dt, dev, w_unused);
-        const real_t tr_m = M[0][0] + M[1][1] + M[2][2];
-
-        const real_t rho = density * reference[ue] / vol;
-        const real_t cs = std::sqrt(std::max(pr.wave_modulus, 0.0) / rho);
-        const real_t len = vol / hex_max_face_area(p);
-        const real_t tr_rate = dt > 0 ? tr_m / vol_mid : 0.0;
-        const BulkViscosity bv = solid_bulk_viscosity(rho, cs, vol, len, tr_rate, bulk_q1, bulk_q2, mu_v);
-        elem_dt[ue] = bv.dt;
-        r.internal_work += trapezoid_work(s_old, s, dev);
-        // Viscous damping sv = MU rho c L D with D = dev / (dt V(n+1/2)); dissipation sv : dev.
-        real_t sv[6] = {0, 0, 0, 0, 0, 0};
-        if (mu_v > 0 && dt > 0) r.damping_work += solid_viscous_stress(mu_v, rho, cs, len, dt * vol_mid, dev, sv);
-        r.damping_work += -0.5 * (bulk_q[ue] + bv.q) * dt * tr_m;
-        bulk_q[ue] = bv.q;
-
-        // T = sigma cof(F): T B0_a = V0 P b0_a, the exact derivative of V0 W(F) (P = J sigma F^-T).
-        const real_t cof[3][3] = {{F[4] * F[8] - F[5] * F[7], F[5] * F[6] - F[3] * F[8], F[3] * F[7] - F[4] * F[6]},
-                                  {F[2] * F[7] - F[1] * F[8], F[0] * F[8] - F[2] * F[6], F[1] * F[6] - F[0] * F[7]},
-                                  {F[1] * F[5] - F[2] * F[4], F[2] * F[3] - F[0] * F[5], F[0] * F[4] - F[1] * F[3]}};
-        const real_t S[3][3] = {{s[0], s[3], s[5]}, {s[3], s[1], s[4]}, {s[5], s[4], s[2]}};
-        real_t T[3][3];
-        for (int i = 0; i < 3; ++i)
-            for (int j = 0; j < 3; ++j) T[i][j] = S[i][0] * cof[0][j] + S[i][1] * cof[1][j] + S[i][2] * cof[2][j];
-        // -(Qc) multiplies the current G_k: bulk viscosity q I minus the viscous damping stress.
-        real_t Qc[3][3] = {{bv.q - sv[0], -sv[3], -sv[5]}, {-sv[3], bv.q - sv[1], -sv[4]}, {-sv[5], -sv[4], bv.q - sv[2]}};
-        real_t W[8][3] = {};
-        real_t e_hg = 0;  // the element's hourglass work: the terms of r.hourglass_work, in its order
-
-        if (stiffness) {
-            // Total form: Q = k q, q_alpha = sum_a x_a gamma0_alpha,a = 8 (c_(4+alpha) - F h_alpha);
-            // energy 1/2 k |q|^2, its change over the step k (q - dq/2) . dq exactly.
-            const real_t kh = hourglass_stiffness_g(hg, shear, vol0, G0);
-            for (int al = 0; al < 4; ++al) {
-                real_t fh[3], fdh[3];
-                for (int i = 0; i < 3; ++i) {
-                    fh[i] = F[3 * i] * h0[al][0] + F[3 * i + 1] * h0[al][1] + F[3 * i + 2] * h0[al][2];
-                    fdh[i] = Fd[3 * i] * h0[al][0] + Fd[3 * i + 1] * h0[al][1] + Fd[3 * i + 2] * h0[al][2];
-                }
-                for (int i = 0; i < 3; ++i) {
-                    const real_t q = 8 * (c[4 + al][i] - fh[i]);
-                    const real_t dq = dt * 8 * (cv[4 + al][i] - fdh[i]);
-                    const real_t work = kh * (q - 0.5 * dq) * dq;
-                    r.hourglass_work += work;
-                    e_hg += work;
-                    const real_t Q = kh * q;
-                    W[4 + al][i] += 8 * Q;
-                    for (int j = 0; j < 3; ++j) T[i][j] -= 8 * inv_vol0 * Q * h0[al][j];
-                }
-            }
-        } else {
-            // Viscous: Q = a_h qdot with qdot_alpha = sum_a v_a g_alpha,a on the current
-            // configuration, g = Gamma (IHQ 1) or gamma = Gamma - 8 (c_(4+alpha) . B_a) / V (IHQ 2, 3):
-            // qdot_alpha = 8 (cv_(4+alpha) - N c_(4+alpha) / V), N = sum_k cv_k (x) G_k = sum_a v_a (x) B_a.
-            real_t N[3][3] = {};
-            if (orthogonal)
-                for (int i = 0; i < 3; ++i)
-                    for (int j = 0; j < 3; ++j)
-                        for (int k = 0; k < 6; ++k) N[i][j] += cv[k + 1][i] * G[k][j];
-            const real_t inv_vol = 1.0 / vol;
-            const real_t ah = 0.25 * hg.qm * rho * cs * std::cbrt(vol * vol);
-            real_t q2 = 0;
-            for (int al = 0; al < 4; ++al) {
-                real_t nh[3] = {0, 0, 0};
-                if (orthogonal) mat_vec(N, c[4 + al], nh);
-                for (int i = 0; i < 3; ++i) {
-                    const real_t qd = 8 * (cv[4 + al][i] - nh[i] * inv_vol);
-                    q2 += qd * qd;
-                    const real_t Q = ah * qd;
-                    W[4 + al][i] += 8 * Q;
-                    if (orthogonal)
-                        for (int j = 0; j < 3; ++j) Qc[i][j] += 8 * inv_vol * Q * c[4 + al][j];
-                }
-            }
-            e_hg = ah * q2 * dt;
-            r.hourglass_work += e_hg;
-        }
-        if (hg_energy != nullptr) hg_energy[ue] += e_hg;
-        if (diagonal_qc) {
-            const real_t q = Qc[0][0];
-            for (int k = 0; k < 6; ++k) {
-                real_t a[3];
-                mat_vec(T, G0[k], a);
-                for (int i = 0; i < 3; ++i) W[k + 1][i] += a[i] - q * G[k][i];
-            }
-        } else {
-            for (int k = 0; k < 6; ++k) {
-                real_t a[3], b[3];
-                mat_vec(T, G0[k], a);
-                mat_vec(Qc, G[k], b);
-                for (int i = 0; i < 3; ++i) W[k + 1][i] += a[i] - b[i];
-            }
-        }
-        hex_synthesis<false>(W, f);
-        r.dt_min = std::min(r.dt_min, elem_dt[ue]);
+        const std::size_t ue = us(e);
+        for (int k = 0; k < 6; ++k) stress[6 * ue + us(k)] = o.s[k][l];
+        bulk_q[ue] = o.q[l];
+        for (int k = 0; k < 24; ++k) corner_force[24 * ue + us(k)] = o.f[k][l];
+        elem_dt[ue] = o.dt[l];
+        r.internal_work += o.work[l];
+        r.damping_work += o.damping[l];
+        r.hourglass_work += o.hourglass[l];
+        if (hg_energy != nullptr) hg_energy[ue] += o.hourglass[l];
+        r.dt_min = std::min(r.dt_min, o.dt[l]);
+    };
+    bool pairs = false;
+    if constexpr (std::is_same_v<Law, material::Ogden>) pairs = cache != nullptr && law.prony.n_terms == 0;
+    if (!pairs) {
+        for (index_t e = e0; e < e1; ++e) single(e);
+        return r;
     }
+    if constexpr (std::is_same_v<Law, material::Ogden>) {
+        // One element of an odd range through the same stages as a lane (the same bits as in a pair).
+        auto odd = [&](index_t e) {
+            HexLaneOut<real_t> o;
+            bool ok;
+            if (law.all_even) {
+                ok = hex_hyper_body(cx, e, true, [&](const real_t F[9], real_t s[6], real_t& m) {
+                    real_t h[9], bm[6], jm1, j;
+                    material::lane_kinematics(F, h, bm, jm1, j);
+                    return material::ogden_even_stress(law, bm, jm1, j, s, m);
+                }, o);
+            } else {
+                ok = hex_hyper_body(cx, e, true, [&](const real_t F[9], real_t s[6], real_t& m) {
+                    material::OgdenSpectrum<real_t> sp;
+                    material::ogden_spectrum(F, sp);
+                    real_t x[3 * material::k_max_ogden_terms];
+                    if (!sp.regular || !material::ogden_stretch_powers(law, sp.beta, x)) return false;
+                    material::ogden_stress(law, sp, x, s, m);
+                    return true;
+                }, o);
+            }
+            if (!ok) {
+                single(e);
+                return;
+            }
+            const std::size_t ue = us(e);
+            for (int k = 0; k < 6; ++k) stress[6 * ue + us(k)] = o.s[k];
+            bulk_q[ue] = o.q;
+            for (int k = 0; k < 24; ++k) corner_force[24 * ue + us(k)] = o.f[k];
+            elem_dt[ue] = o.dt;
+            r.internal_work += o.work;
+            r.damping_work += o.damping;
+            r.hourglass_work += o.hourglass;
+            if (hg_energy != nullptr) hg_energy[ue] += o.hourglass;
+            r.dt_min = std::min(r.dt_min, o.dt);
+        };
+        const index_t pairs_end = e0 + 2 * ((e1 - e0) / 2);
+        for (index_t e = e0; e < pairs_end; e += 2) {
+            HexLaneOut<lanes::d2> o;
+            lanes::m2 ok;
+            if (law.all_even) {
+                ok = hex_hyper_body(cx, e, lanes::m2{-1, -1}, [&](const lanes::d2 F[9], lanes::d2 s[6], lanes::d2& m) {
+                    lanes::d2 h[9], bm[6], jm1, j;
+                    material::lane_kinematics(F, h, bm, jm1, j);
+                    return material::ogden_even_stress(law, bm, jm1, j, s, m);
+                }, o);
+            } else {
+                ok = hex_hyper_body(cx, e, lanes::m2{-1, -1}, [&](const lanes::d2 F[9], lanes::d2 s[6], lanes::d2& m) {
+                    material::OgdenSpectrum<lanes::d2> sp;
+                    material::ogden_spectrum(F, sp);
+                    lanes::d2 x[3 * material::k_max_ogden_terms] = {};
+                    lanes::m2 powers = sp.regular;
+                    for (int l = 0; l < 2; ++l) {
+                        real_t xl[3 * material::k_max_ogden_terms];
+                        const real_t beta[3] = {sp.beta[0][l], sp.beta[1][l], sp.beta[2][l]};
+                        const bool fine = sp.regular[l] != 0 && material::ogden_stretch_powers(law, beta, xl);
+                        powers[l] = fine ? -1 : 0;
+                        for (int k = 0; k < 3 * law.n_terms; ++k) x[k][l] = fine ? xl[k] : 0.0;
+                    }
+                    material::ogden_stress(law, sp, x, s, m);
+                    return powers;
+                }, o);
+            }
+            commit(e, ok[0] != 0, o, 0);
+            commit(e + 1, ok[1] != 0, o, 1);
+        }
+        if (pairs_end < e1) odd(pairs_end);
     }
     return r;
 }

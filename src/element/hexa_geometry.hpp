@@ -21,6 +21,7 @@
 
 #include "core/types.hpp"
 #include "material/fast_cbrt.hpp"
+#include "material/lanes.hpp"
 
 namespace myodyn::element {
 
@@ -38,27 +39,30 @@ inline real_t hex_gamma_base(int alpha, int a) {
     }
 }
 
-inline void hex_cross(const real_t a[3], const real_t b[3], real_t c[3]) {
+template <class T>
+inline void hex_cross(const T a[3], const T b[3], T c[3]) {
     c[0] = a[1] * b[2] - a[2] * b[1];
     c[1] = a[2] * b[0] - a[0] * b[2];
     c[2] = a[0] * b[1] - a[1] * b[0];
 }
 
-inline real_t hex_dot(const real_t a[3], const real_t b[3]) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+template <class T>
+inline T hex_dot(const T a[3], const T b[3]) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
 // Polynomial coefficients c[k][i] of the trilinear map (k = 0..7, i = x y z): the 8-point
 // Walsh-Hadamard transform of the corner values, in three butterfly stages (zeta, eta, xi pairs;
 // 24 additions per component instead of 56).
-inline void hex_coefficients(const real_t p[8][3], real_t c[8][3]) {
+template <class T>
+inline void hex_coefficients(const T p[8][3], T c[8][3]) {
     for (int i = 0; i < 3; ++i) {
-        real_t s[4], d[4];  // zeta stage: bottom + top, top - bottom (nodes a, a + 4)
+        T s[4], d[4];  // zeta stage: bottom + top, top - bottom (nodes a, a + 4)
         for (int a = 0; a < 4; ++a) {
             s[a] = p[a][i] + p[a + 4][i];
             d[a] = p[a + 4][i] - p[a][i];
         }
         // eta stage: nodes 0, 1 have eta = -1, their partners 3, 2 (same xi) eta = +1.
-        const real_t ss0 = s[0] + s[3], ss1 = s[1] + s[2], se0 = s[3] - s[0], se1 = s[2] - s[1];
-        const real_t ds0 = d[0] + d[3], ds1 = d[1] + d[2], de0 = d[3] - d[0], de1 = d[2] - d[1];
+        const T ss0 = s[0] + s[3], ss1 = s[1] + s[2], se0 = s[3] - s[0], se1 = s[2] - s[1];
+        const T ds0 = d[0] + d[3], ds1 = d[1] + d[2], de0 = d[3] - d[0], de1 = d[2] - d[1];
         // xi stage: index 0 has xi = -1, index 1 xi = +1.
         c[0][i] = 0.125 * (ss0 + ss1);
         c[1][i] = 0.125 * (ss1 - ss0);
@@ -75,21 +79,21 @@ inline void hex_coefficients(const real_t p[8][3], real_t c[8][3]) {
 // the corner values of a field given in the basis (1, xi, eta, zeta, xi eta, eta zeta, zeta xi,
 // xi eta zeta) up to the factor 1/8. f is (8 x 3), row a = node a. Add = false writes f instead
 // of adding to it (the same numbers as adding into zeroed corners: 0 + x = x exactly).
-template <bool Add = true>
-inline void hex_synthesis(const real_t w[8][3], real_t* f) {
+template <bool Add = true, class T>
+inline void hex_synthesis(const T w[8][3], T* f) {
     for (int i = 0; i < 3; ++i) {
         // In-plane part A = w0 + xi w1 + eta w2 + xi eta w4 and the zeta part
         // Z = w3 + xi w6 + eta w5 + xi eta w7 at the face nodes 0 (-,-) 1 (+,-) 2 (+,+) 3 (-,+).
-        const real_t pm = w[0][i] - w[2][i], qm = w[1][i] - w[4][i];
-        const real_t pp = w[0][i] + w[2][i], qp = w[1][i] + w[4][i];
-        const real_t zpm = w[3][i] - w[5][i], zqm = w[6][i] - w[7][i];
-        const real_t zpp = w[3][i] + w[5][i], zqp = w[6][i] + w[7][i];
-        const real_t A[4] = {pm - qm, pm + qm, pp + qp, pp - qp};
-        const real_t Z[4] = {zpm - zqm, zpm + zqm, zpp + zqp, zpp - zqp};
+        const T pm = w[0][i] - w[2][i], qm = w[1][i] - w[4][i];
+        const T pp = w[0][i] + w[2][i], qp = w[1][i] + w[4][i];
+        const T zpm = w[3][i] - w[5][i], zqm = w[6][i] - w[7][i];
+        const T zpp = w[3][i] + w[5][i], zqp = w[6][i] + w[7][i];
+        const T A[4] = {pm - qm, pm + qm, pp + qp, pp - qp};
+        const T Z[4] = {zpm - zqm, zpm + zqm, zpp + zqp, zpp - zqp};
         for (int a = 0; a < 4; ++a) {
             if constexpr (Add) {
-                f[3 * a + i] += 0.125 * (A[a] - Z[a]);
-                f[3 * (a + 4) + i] += 0.125 * (A[a] + Z[a]);
+                f[3 * a + i] = f[3 * a + i] + 0.125 * (A[a] - Z[a]);
+                f[3 * (a + 4) + i] = f[3 * (a + 4) + i] + 0.125 * (A[a] + Z[a]);
             } else {
                 f[3 * a + i] = 0.125 * (A[a] - Z[a]);
                 f[3 * (a + 4) + i] = 0.125 * (A[a] + Z[a]);
@@ -101,8 +105,9 @@ inline void hex_synthesis(const real_t w[8][3], real_t* f) {
 inline void hex_add_synthesis(const real_t w[8][3], real_t* f) { hex_synthesis<true>(w, f); }
 
 // Exact volume and its derivatives G[k - 1] = dV/dc_k (k = 1..6; V depends on neither c0 nor c7).
-inline real_t hex_volume_derivatives(const real_t c[8][3], real_t G[6][3]) {
-    real_t c23[3], c31[3], c12[3], c46[3], c45[3], c56[3], c61[3], c52[3], c24[3], c63[3], c14[3], c35[3];
+template <class T>
+inline T hex_volume_derivatives(const T c[8][3], T G[6][3]) {
+    T c23[3], c31[3], c12[3], c46[3], c45[3], c56[3], c61[3], c52[3], c24[3], c63[3], c14[3], c35[3];
     hex_cross(c[2], c[3], c23);
     hex_cross(c[3], c[1], c31);
     hex_cross(c[1], c[2], c12);
@@ -117,14 +122,14 @@ inline real_t hex_volume_derivatives(const real_t c[8][3], real_t G[6][3]) {
     hex_cross(c[3], c[5], c35);
     constexpr real_t t = 8.0 / 3.0;
     for (int i = 0; i < 3; ++i) {
-        G[0][i] = 8 * c23[i] + t * c46[i];
-        G[1][i] = 8 * c31[i] - t * c45[i];
-        G[2][i] = 8 * c12[i] - t * c56[i];
+        G[0][i] = 8.0 * c23[i] + t * c46[i];
+        G[1][i] = 8.0 * c31[i] - t * c45[i];
+        G[2][i] = 8.0 * c12[i] - t * c56[i];
         G[3][i] = t * (c61[i] - c52[i]);
         G[4][i] = -t * (c24[i] + c63[i]);
         G[5][i] = t * (c14[i] - c35[i]);
     }
-    return 8 * hex_dot(c[1], c23) + t * (hex_dot(c[1], c46) - hex_dot(c[2], c45) - hex_dot(c[3], c56));
+    return 8.0 * hex_dot(c[1], c23) + t * (hex_dot(c[1], c46) - hex_dot(c[2], c45) - hex_dot(c[3], c56));
 }
 
 // Exact volume and uniform gradient B[a][i] = dV/dx_ai (Flanagan-Belytschko), from the coefficients:
@@ -167,19 +172,20 @@ inline void hex_hourglass_vectors(const real_t c[8][3], const real_t B[8][3], re
 
 // Largest face area (faces as planar quads: half the cross product of the diagonals) and the
 // LS-DYNA characteristic length V / A_max. Collapsed faces of degenerate elements have area 0.
-inline real_t hex_max_face_area(const real_t p[8][3]) {
+template <class T>
+inline T hex_max_face_area(const T p[8][3]) {
     static constexpr int faces[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
-    real_t n2max = 0;  // one square root for the largest (sqrt is monotonic: same result)
+    T n2max = T{};  // one square root for the largest (sqrt is monotonic: same result)
     for (const auto& f : faces) {
-        real_t d1[3], d2[3], n[3];
+        T d1[3], d2[3], n[3];
         for (int i = 0; i < 3; ++i) {
             d1[i] = p[f[2]][i] - p[f[0]][i];
             d2[i] = p[f[3]][i] - p[f[1]][i];
         }
         hex_cross(d1, d2, n);
-        n2max = std::max(n2max, hex_dot(n, n));
+        n2max = lanes::max(n2max, hex_dot(n, n));
     }
-    return 0.5 * std::sqrt(n2max);
+    return 0.5 * lanes::sqrt(n2max);
 }
 
 // Shape-function derivatives dN_a/dxi_j at a parent point and the Jacobian dx/dxi (J[i][j] = dx_i/dxi_j).
@@ -287,13 +293,15 @@ inline void hughes_winget_matrix(const real_t w[3], real_t R[3][3]) {
 }
 
 // Voigt (xx yy zz xy yz zx) work density 1/2 (s_old + s_new) : de with tensor shear increments.
-inline real_t trapezoid_work(const real_t s_old[6], const real_t s[6], const real_t de[6]) {
+template <class T>
+inline T trapezoid_work(const T s_old[6], const T s[6], const T de[6]) {
     return 0.5 * ((s_old[0] + s[0]) * de[0] + (s_old[1] + s[1]) * de[1] + (s_old[2] + s[2]) * de[2]) +
            (s_old[3] + s[3]) * de[3] + (s_old[4] + s[4]) * de[4] + (s_old[5] + s[5]) * de[5];
 }
 
 // Strain increment de = dt sym(L) (Voigt, tensor shears) and spin axial vector w = dt axial(skew L).
-inline void rate_increments(const real_t L[3][3], real_t dt, real_t de[6], real_t w[3]) {
+template <class T>
+inline void rate_increments(const T L[3][3], real_t dt, T de[6], T w[3]) {
     de[0] = dt * L[0][0];
     de[1] = dt * L[1][1];
     de[2] = dt * L[2][2];

@@ -63,7 +63,8 @@ constexpr index_t k_batch = 16;
 
 namespace {
 
-// Every law, every element (the Ogden general path takes pairs: tet4_ogden_pairs below).
+// Every law, one element at a time (Ogden without Prony terms takes pairs: tet4_ogden_pairs below,
+// which sends the elements off its regular path here).
 template <class Law>
 RangeResult tet4_hyper_generic(const ElementBlock& block, const Law& law, BlockState& bs, const StepInput& in,
                                index_t e0, index_t e1, real_t* corner_force, real_t* elem_dt) {

@@ -49,7 +49,8 @@ inline void ogden_spectrum(const T F[9], OgdenSpectrum<T>& sp) {
     sp.jm1 = tr + i2 + det;
     sp.j = 1.0 + sp.jm1;
 
-    // Eigenvalues of b - I (spectrum_sym3, unscaled path): deviator d, its eigenvalues rs t_k.
+    // Eigenvalues of b - I: deviator d (scaling is left out: it only keeps d^3 in range, which the
+    // regular path asks for), its eigenvalues rs t_k from the scaled cubic t^3 - 3t - 2 cos3 = 0.
     const T mean = (bm[0] + bm[1] + bm[2]) * (1.0 / 3.0);
     T* d = sp.d;
     d[0] = bm[0] - mean;
@@ -135,7 +136,8 @@ inline void ogden_stress(const Ogden& o, const OgdenSpectrum<T>& sp, const T* x,
     const T inv_j = 1.0 / sp.j;
     const T p = o.bulk * sp.jm1 * inv_j;
 
-    // sigma = sum_k s_k n_k n_k^T + p I from the projectors (assemble_from_projectors): with
+    // sigma = sum_k s_k n_k n_k^T + p I from the projectors n_k n_k^T = (d^2 + t_k rs d + (t_k^2 - 3) rs^2 I)
+    // / (3 (t_k^2 - 1) rs^2) (Sylvester, in units of rs: J2 = 3); with
     // D_k = 3 (t_k^2 - 1) and r = 1 / (D_0 D_1 D_2 rs), 1/D_0 = D_1 D_2 rs r, ..., 1/rs = D_0 D_1 D_2 r.
     const T* t = sp.t;
     const T* d = sp.d;

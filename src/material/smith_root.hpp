@@ -23,7 +23,8 @@ inline T largest_smith_root(T a) {
     return t;
 }
 
-// (t_2 - t_3)^2 = 12 - 3 t_1^2 below which the spectral projectors are not used (eigen_sym3.cpp).
+// (t_2 - t_3)^2 = 12 - 3 t_1^2 below which the spectral projectors are not used (ogden_lanes.hpp):
+// then |t_k^2 - 1| >= 0.3 for every root (the projector denominators) and t_2 is found to round-off.
 inline constexpr real_t k_min_separation = 0.3;
 
 }  // namespace myodyn::material

@@ -1,5 +1,5 @@
-// The Ogden tet4 kernel evaluates the general path (non-integer exponents) two elements at a time
-// (element/tet4_hyper.cpp, material/ogden_lanes.hpp). These tests prove that this is invisible:
+// The Ogden tet4 and hex8 kernels evaluate two elements at a time (element/tet4_hyper.cpp,
+// element/hex8.cpp, material/ogden_lanes.hpp). These tests prove that this is invisible:
 // every element's outputs (corner forces, stress, bulk q, stable step) are bit for bit the same
 // whichever partner it had (ranges shifted by one, element by element), elements off the regular
 // path (F = I, two equal stretches, an inverted element) are handled and reported as before, and
@@ -11,14 +11,26 @@
 
 #include <gtest/gtest.h>
 
+#include "element/hex8.hpp"
 #include "element/tet4_geometry.hpp"
 #include "element/tet4_hyper.hpp"
 #include "material/ogden.hpp"
+#include "unit/element/solid_mesh.hpp"
 
 namespace myodyn::element {
 namespace {
 
 std::size_t us(index_t i) { return static_cast<std::size_t>(i); }
+
+// VIVA+ muscle set (alpha = 8: the even-exponent path), PR 0.49.
+material::Ogden viva_law() {
+    material::OgdenParameters p;
+    p.ro = 1e-6;
+    p.pr = 0.49;
+    p.mu[0] = 8e-7;
+    p.alpha[0] = 8;
+    return material::Ogden::from(p);
+}
 
 // Hybrid III scalp set (a negative pair, non-integer exponents: the general path), PR 0.49.
 material::Ogden scalp_law() {
@@ -145,9 +157,11 @@ void expect_same_bits(const std::vector<real_t>& a, const std::vector<real_t>& b
         ASSERT_EQ(std::memcmp(&a[i], &b[i], sizeof(real_t)), 0) << what << "[" << i << "]: " << a[i] << " vs " << b[i];
 }
 
-TEST(Tet4OgdenPairs, EveryElementGetsTheSameBitsWhateverItsPartner) {
-    const auto law = scalp_law();
-    ASSERT_FALSE(law.all_even);
+class Tet4OgdenPairs : public ::testing::TestWithParam<bool> {};  // true: the even-exponent path
+
+TEST_P(Tet4OgdenPairs, EveryElementGetsTheSameBitsWhateverItsPartner) {
+    const auto law = GetParam() ? viva_law() : scalp_law();
+    ASSERT_EQ(law.all_even, GetParam());
     Mesh m(101, 5);  // odd: a single element at the end of the range
     const Outputs whole = run(m, law, {0, 101});
     ASSERT_EQ(whole.sum.diag.failure, Failure::none);
@@ -175,8 +189,8 @@ TEST(Tet4OgdenPairs, EveryElementGetsTheSameBitsWhateverItsPartner) {
     EXPECT_LT(compressed, 96);
 }
 
-TEST(Tet4OgdenPairs, StressIsTheLawsToRoundOff) {
-    const auto law = scalp_law();
+TEST_P(Tet4OgdenPairs, StressIsTheLawsToRoundOff) {
+    const auto law = GetParam() ? viva_law() : scalp_law();
     Mesh m(64, 9);
     const Outputs o = run(m, law, {0, 64});
     for (index_t e = 0; e < m.n; ++e) {
@@ -202,8 +216,8 @@ TEST(Tet4OgdenPairs, StressIsTheLawsToRoundOff) {
     }
 }
 
-TEST(Tet4OgdenPairs, InvertedElementIsReportedWithItsIndex) {
-    const auto law = scalp_law();
+TEST_P(Tet4OgdenPairs, InvertedElementIsReportedWithItsIndex) {
+    const auto law = GetParam() ? viva_law() : scalp_law();
     Mesh m(20, 3);
     // Invert element 9 (swap two corners' positions): its partner (8) must still be computed.
     for (int i = 0; i < 3; ++i) std::swap(m.x[12 * 9 + 3 + us(i)], m.x[12 * 9 + 6 + us(i)]);
@@ -215,6 +229,137 @@ TEST(Tet4OgdenPairs, InvertedElementIsReportedWithItsIndex) {
     expect_same_bits(o.corner, alone.corner, "corner force");
     expect_same_bits(o.stress, alone.stress, "stress");
     EXPECT_EQ(alone.sum.diag.element, 9);
+}
+
+INSTANTIATE_TEST_SUITE_P(Paths, Tet4OgdenPairs, ::testing::Bool(),
+                         [](const auto& info) { return info.param ? "EvenExponents" : "General"; });
+
+// ---- hex8 ELFORM 1 ----
+
+// A 5 x 4 x 3 box of hexes (60: every range below has an odd part) with random nodal
+// displacements and velocities, the reference cache set up as the solver does; the middle layer of
+// nodes left undisplaced in one corner so that some elements sit at F = I (eigenvector path).
+struct HexMesh {
+    Model model;
+    BlockState bs;
+    std::vector<real_t> x, v;
+    index_t n = 0;
+    HexMesh(unsigned seed, double amplitude) {
+        test::solid::Grid g;
+        g.nx = 5;
+        g.ny = 4;
+        g.nz = 3;
+        model = test::solid::hex_box(g);
+        n = model.blocks[0].n_elements;
+        std::mt19937 rng(seed);
+        std::uniform_real_distribution<double> u(-1, 1);
+        x = model.x0;
+        v.assign(x.size(), 0);
+        for (std::size_t i = 0; i < x.size(); ++i) {
+            const std::size_t node = i / 3;
+            const bool still = model.x0[3 * node] < 0.45 && model.x0[3 * node + 1] < 0.55;  // the corner x, y < 2 cells
+            if (!still) x[i] += amplitude * u(rng);
+            v[i] = u(rng);
+        }
+        bs.grad0 = hex8_reference_cache(model, model.blocks[0]);
+        bs.reference = hex8_reference_volumes(model, model.blocks[0]);
+        reset();
+    }
+    void reset() {
+        bs.stress.assign(6 * us(n), 0.25e-6);
+        bs.bulk_q.assign(us(n), 1e-9);
+    }
+};
+
+struct HexOutputs {
+    std::vector<real_t> corner, dt, stress, q, hg_energy;
+    RangeResult sum;
+};
+
+HexOutputs run_hex(HexMesh& m, const material::Ogden& law, int ihq, const std::vector<index_t>& cuts) {
+    m.reset();
+    HexOutputs o;
+    o.corner.assign(24 * us(m.n), -7);
+    o.dt.assign(us(m.n), -7);
+    o.hg_energy.assign(us(m.n), 0);
+    HexArrays arrays;
+    arrays.x0 = m.model.x0.data();
+    arrays.hourglass_energy = o.hg_energy.data();
+    const StepInput in{m.x.data(), m.v.data(), 1e-3, 1.5, 0.06};
+    for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
+        const RangeResult r = hex8_hyperelastic_forces(m.model.blocks[0], law, HourglassControl{ihq, 0.1}, m.bs, arrays, in,
+                                                       cuts[k], cuts[k + 1], o.corner.data(), o.dt.data());
+        o.sum.internal_work += r.internal_work;
+        o.sum.damping_work += r.damping_work;
+        o.sum.hourglass_work += r.hourglass_work;
+        o.sum.dt_min = std::min(o.sum.dt_min, r.dt_min);
+        if (o.sum.diag.failure == Failure::none) o.sum.diag = r.diag;
+    }
+    o.stress = m.bs.stress;
+    o.q = m.bs.bulk_q;
+    return o;
+}
+
+class Hex8OgdenPairs : public ::testing::TestWithParam<std::tuple<bool, int>> {};  // even path?, IHQ
+
+TEST_P(Hex8OgdenPairs, EveryElementGetsTheSameBitsWhateverItsPartner) {
+    const auto [even, ihq] = GetParam();
+    const auto law = even ? viva_law() : scalp_law();
+    HexMesh m(11, 0.08);
+    const HexOutputs whole = run_hex(m, law, ihq, {0, m.n});
+    ASSERT_EQ(whole.sum.diag.failure, Failure::none);
+    std::vector<index_t> single;
+    for (index_t e = 0; e <= m.n; ++e) single.push_back(e);
+    for (const auto& cuts : {std::vector<index_t>{0, 1, m.n}, single, std::vector<index_t>{0, 29, 30, 59, m.n}}) {
+        const HexOutputs o = run_hex(m, law, ihq, cuts);
+        expect_same_bits(whole.corner, o.corner, "corner force");
+        expect_same_bits(whole.dt, o.dt, "element step");
+        expect_same_bits(whole.stress, o.stress, "stress");
+        expect_same_bits(whole.q, o.q, "bulk q");
+        expect_same_bits(whole.hg_energy, o.hg_energy, "hourglass energy");
+        if (cuts == single) {
+            EXPECT_EQ(whole.sum.internal_work, o.sum.internal_work);
+            EXPECT_EQ(whole.sum.hourglass_work, o.sum.hourglass_work);
+            EXPECT_EQ(whole.sum.damping_work, o.sum.damping_work);
+        }
+    }
+    // The element-by-element run, with Prony terms switched on, takes the law's own evaluation
+    // (no pairs): without Prony moduli the stress it gives is the pairs' to round-off.
+    material::Ogden generic = law;
+    generic.prony.n_terms = 1;  // a zero modulus term: the same law, through Ogden::evaluate
+    generic.prony.g[0] = 0;
+    generic.prony.beta[0] = 1;
+    m.bs.history.assign(us(m.n) * us(generic.history_size()), 0);
+    const HexOutputs ref = run_hex(m, generic, ihq, {0, m.n});
+    double smax = 0;
+    for (real_t c : ref.stress) smax = std::max(smax, std::fabs(c));
+    for (std::size_t i = 0; i < ref.stress.size(); ++i) EXPECT_NEAR(whole.stress[i], ref.stress[i], 1e-12 * smax) << i;
+}
+
+INSTANTIATE_TEST_SUITE_P(PathsAndHourglass, Hex8OgdenPairs,
+                         ::testing::Combine(::testing::Bool(), ::testing::Values(1, 2, 5)), [](const auto& info) {
+                             return std::string(std::get<0>(info.param) ? "EvenExponents" : "General") + "Ihq" +
+                                    std::to_string(std::get<1>(info.param));
+                         });
+
+TEST(Hex8OgdenPairs, InvertedElementIsReportedWithItsIndex) {
+    const auto law = scalp_law();
+    HexMesh m(4, 0.05);
+    // Fold element 33 through itself: move its top nodes below its bottom ones.
+    const index_t* conn = &m.model.blocks[0].nodes[8 * 33];
+    for (int a = 4; a < 8; ++a) m.x[3 * us(conn[a]) + 2] -= 1.2;
+    const HexOutputs o = run_hex(m, law, 5, {0, m.n});
+    EXPECT_EQ(o.sum.diag.failure, Failure::negative_volume);
+    // The element reported is the first of the range that fails on its own.
+    index_t first = k_no_index;
+    for (index_t e = 0; e < m.n && first == k_no_index; ++e)
+        if (run_hex(m, law, 5, {e, e + 1}).sum.diag.failure != Failure::none) first = e;
+    ASSERT_NE(first, k_no_index);
+    EXPECT_EQ(o.sum.diag.element, first);
+    for (int k = 0; k < 24; ++k) EXPECT_EQ(o.corner[24 * us(first) + us(k)], 0.0);
+    const HexOutputs alone = run_hex(m, law, 5, {0, 1, m.n});
+    expect_same_bits(o.corner, alone.corner, "corner force");
+    EXPECT_EQ(alone.sum.diag.element, o.sum.diag.element);
 }
 
 }  // namespace
