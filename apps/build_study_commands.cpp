@@ -49,8 +49,10 @@ std::vector<std::pair<real_t, real_t>> read_unit_signal_csv(const std::string& p
 
 struct BuildMuscleArgs {
     std::string muscle = "biceps_brachii_long_head", output = "muscle.k", table;
-    double length = 0, radius = 0, end_radius = 5, size = 5, activation = 0;
+    double length = 0, radius = 0, end_radius = 0, size = 5, activation = 0;  // end_radius 0: default
     double pennation = -1;                 // degrees; < 0: the table row's pennation
+    std::vector<double> tendon_lengths;    // origin,insertion (mm); empty: no tendons
+    double tendon_modulus = 0;             // GPa; 0: build::TendonTissue's
     int fibres = 16, volume_rings = 0;
     bool check_table = false;              // print the table's derived-quantity check instead
     std::string activation_curve, excitation_curve;  // time,value CSV files
@@ -98,7 +100,18 @@ int build_muscle(const BuildMuscleArgs& a) {
                           : arch.fibre_length_cm  ? *arch.fibre_length_cm * 10
                                                   : 0;
     const double radius = a.radius > 0 ? a.radius : std::sqrt(*arch.pcsa_cm2 * 100.0 / 3.141592653589793);
-    spec.fusiform = {length, radius, a.end_radius, 0.75};
+    if (!a.tendon_lengths.empty()) {
+        if (a.tendon_lengths.size() != 2)
+            throw std::runtime_error("--tendon-lengths needs two lengths, origin,insertion (mm)");
+        if (!a.surface.empty()) throw std::runtime_error("--tendon-lengths is for the fusiform shape, not with --surface");
+        // The end discs are the tendons' cross-section: by default sized to carry F0 at the
+        // in-vivo tendon stress at maximal force (build::tendon_radius_for_force).
+        const double end_radius = a.end_radius > 0 ? a.end_radius : build::tendon_radius_for_force(spec.peak_force);
+        spec.fusiform = build::fusiform_with_tendons(length, radius, end_radius, a.tendon_lengths[0], a.tendon_lengths[1]);
+        if (a.tendon_modulus > 0) spec.tendon.young = a.tendon_modulus;
+    } else {
+        spec.fusiform = {length, radius, a.end_radius > 0 ? a.end_radius : 5.0, 0.75};
+    }
     if (!a.surface.empty()) {
         if (a.origin.size() != 3 || a.insertion.size() != 3)
             throw std::runtime_error("--surface needs --origin X,Y,Z and --insertion X,Y,Z (the line of action, mm)");
@@ -133,6 +146,7 @@ struct BuildBicepsArgs {
     std::string output = "biceps.k", ends = "both", passive = "bosboom";
     double activation = 0, size = 5, end_time = 30;
     bool no_ball = false, lengthening = false;
+    std::vector<double> tendon_lengths;  // origin,insertion (mm); empty: no tendons
 };
 
 int build_biceps(const BuildBicepsArgs& a) {
@@ -144,6 +158,12 @@ int build_biceps(const BuildBicepsArgs& a) {
     o.lengthening = a.lengthening;
     o.passive = build::passive_tissue_preset(a.passive);
     o.ends = a.ends == "one" ? build::BicepsEnds::one_fixed : build::BicepsEnds::both_fixed;
+    if (!a.tendon_lengths.empty()) {
+        if (a.tendon_lengths.size() != 2)
+            throw std::runtime_error("--tendon-lengths needs two lengths, origin,insertion (mm)");
+        o.tendon_origin = a.tendon_lengths[0];
+        o.tendon_insertion = a.tendon_lengths[1];
+    }
     const build::BicepsModel m = build::build_biceps(o);
     std::ofstream(a.output) << m.deck;
     std::cout << m.report << "deck written to " << a.output << "\n";
@@ -201,9 +221,18 @@ void add_build_and_study_commands(CLI::App& app, std::function<int()>& dispatch)
     muscle->add_option("--muscle", bm->muscle, "row of the muscle table (default biceps_brachii_long_head)");
     muscle->add_option("--table", bm->table, "muscle table CSV (default data/muscles.csv)");
     muscle->add_option("-o,--output", bm->output, "deck to write");
-    muscle->add_option("--length", bm->length, "belly length, mm (default: optimal muscle length, else optimal fibre length)");
+    muscle->add_option("--length", bm->length,
+                       "origin-to-insertion length, mm: the belly plus any tendons (default: optimal muscle length, else "
+                       "optimal fibre length)");
     muscle->add_option("--radius", bm->radius, "maximum radius, mm (default: from the PCSA)");
-    muscle->add_option("--end-radius", bm->end_radius, "tendon disc radius, mm");
+    muscle->add_option("--end-radius", bm->end_radius,
+                       "tendon disc radius, mm (default 5; with --tendon-lengths sized for 25 MPa at the peak force)")
+        ->check(CLI::PositiveNumber);
+    muscle->add_option("--tendon-lengths", bm->tendon_lengths,
+                       "origin and insertion tendon lengths O,I, mm (part 3, *MAT_ELASTIC; default none)")
+        ->delimiter(',');
+    muscle->add_option("--tendon-modulus", bm->tendon_modulus, "tendon Young's modulus, GPa (default 1.2)")
+        ->check(CLI::PositiveNumber);
     muscle->add_option("--size", bm->size, "element size, mm (default 5, as the paper)");
     muscle->add_option("--fibres", bm->fibres, "surface fibres");
     muscle->add_option("--volume-rings", bm->volume_rings, "rings of fibres inside the volume");
@@ -240,6 +269,9 @@ void add_build_and_study_commands(CLI::App& app, std::function<int()>& dispatch)
         ->check(CLI::IsMember({"viva", "bosboom"}));
     biceps->add_flag("--no-ball", bb->no_ball, "leave out the rigid ball");
     biceps->add_flag("--lengthening", bb->lengthening, "negative peak isometric stress (paper Fig. 15)");
+    biceps->add_option("--tendon-lengths", bb->tendon_lengths,
+                       "origin and insertion tendon lengths O,I beyond the 115.7 mm belly, mm (default none)")
+        ->delimiter(',');
     biceps->callback([bb, &dispatch] { dispatch = [bb] { return build_biceps(*bb); }; });
 
     CLI::App* study = app.add_subcommand("study", "run the paper's studies and report");

@@ -33,7 +33,14 @@ BicepsModel build_biceps(const BicepsOptions& o) {
     MuscleSpec spec;
     spec.name = "biceps_brachii";
     const real_t pcsa = k_peak_force / k_specific_tension;  // mm^2
-    spec.fusiform = {k_belly_length, std::sqrt(pcsa / std::numbers::pi), k_end_radius, 0.75};
+    const bool tendons = o.tendon_origin != 0 || o.tendon_insertion != 0;
+    spec.fusiform = {k_belly_length, std::sqrt(pcsa / std::numbers::pi),
+                     tendons ? tendon_radius_for_force(k_peak_force) : k_end_radius, 0.75};
+    spec.fusiform.tendon_origin = o.tendon_origin;
+    spec.fusiform.tendon_insertion = o.tendon_insertion;
+    const real_t x0 = o.tendon_origin;  // the belly's origin-end disc
+    const real_t x_end = tendons ? spec.fusiform.total_length() : k_belly_length;
+    const id_t ball_id = tendons ? 4 : 3;
     spec.element_size = o.element_size;
     spec.fibres.surface_fibres = o.surface_fibres;
     spec.peak_force = k_peak_force;
@@ -78,12 +85,12 @@ BicepsModel build_biceps(const BicepsOptions& o) {
     real_t best_end = 1e30, best_top = -1e30;
     for (std::size_t i = 0; i < built.mesh.nodes.size(); ++i) {
         const Point& x = built.mesh.nodes[i];
-        const real_t end = std::hypot(x[1], x[2]) + std::fabs(x[0] - k_belly_length);
+        const real_t end = std::hypot(x[1], x[2]) + std::fabs(x[0] - x_end);
         if (end < best_end) {
             best_end = end;
             out.free_end_node = static_cast<id_t>(i) + 1;
         }
-        const real_t top = x[2] - 4 * std::fabs(x[0] - 0.5 * k_belly_length) - 4 * std::fabs(x[1]);
+        const real_t top = x[2] - 4 * std::fabs(x[0] - (x0 + 0.5 * k_belly_length)) - 4 * std::fabs(x[1]);
         if (top > best_top) {
             best_top = top;
             out.impact_node = static_cast<id_t>(i) + 1;
@@ -103,9 +110,9 @@ BicepsModel build_biceps(const BicepsOptions& o) {
                      format_fixed_field(1, 10), format_fixed_field(0.3, 10));
 
     if (o.ball) {
-        out.ball_part = 3;
+        out.ball_part = ball_id;
         const real_t gap = o.ball_gap;  // mm between ball and muscle at t = 0
-        const Point centre{0.5 * k_belly_length, 0, r_max + o.ball_radius + gap};
+        const Point centre{x0 + 0.5 * k_belly_length, 0, r_max + o.ball_radius + gap};
         TetMesh ball = mesh_sphere(centre, o.ball_radius, std::max(o.ball_radius / 3, 0.6 * o.element_size));
         const real_t volume = measure_quality(ball).total_volume;
         const id_t node0 = static_cast<id_t>(built.mesh.nodes.size());
@@ -116,23 +123,23 @@ BicepsModel build_biceps(const BicepsOptions& o) {
             d += fmt::format("{:>8}{:>16}{:>16}{:>16}\n", node0 + static_cast<id_t>(i) + 1,
                              format_fixed_field(ball.nodes[i][0], 16), format_fixed_field(ball.nodes[i][1], 16),
                              format_fixed_field(ball.nodes[i][2], 16));
-        d += "*PART\nrigid ball (100 g)\n         3         3         3\n*SECTION_SOLID\n         3        10\n";
+        d += fmt::format("*PART\nrigid ball (100 g)\n{0:>10}{0:>10}{0:>10}\n*SECTION_SOLID\n{0:>10}        10\n", ball_id);
         // Density so that the meshed ball weighs exactly ball_mass; steel-like E for the contact.
-        d += rigid_material(3, o.ball_mass / volume, 210.0, 0.3, "rigid ball");
+        d += rigid_material(ball_id, o.ball_mass / volume, 210.0, 0.3, "rigid ball");
         d += "*ELEMENT_SOLID\n";
         for (const auto& t : ball.tets) {
             const id_t n4 = node0 + t[3] + 1;
-            d += fmt::format("{:>8}{:>8}{:>8}{:>8}{:>8}{:>8}{:>8}{:>8}{:>8}{:>8}\n", ++elem0, 3, node0 + t[0] + 1,
+            d += fmt::format("{:>8}{:>8}{:>8}{:>8}{:>8}{:>8}{:>8}{:>8}{:>8}{:>8}\n", ++elem0, ball_id, node0 + t[0] + 1,
                              node0 + t[1] + 1, node0 + t[2] + 1, n4, n4, n4, n4, n4);
         }
         // The ball in nodout too: its displacement is the indentation, its acceleration the force.
         d += fmt::format("*DATABASE_HISTORY_NODE\n{:>10}\n", out.ball_node);
-        d += fmt::format("*INITIAL_VELOCITY_GENERATION\n{:>10}{:>10}{}{}{}{}\n", 3, 2, format_fixed_field(0, 10),
+        d += fmt::format("*INITIAL_VELOCITY_GENERATION\n{:>10}{:>10}{}{}{}{}\n", ball_id, 2, format_fixed_field(0, 10),
                          format_fixed_field(0, 10), format_fixed_field(0, 10), format_fixed_field(-o.ball_speed, 10));
         d += "       0.0       0.0       0.0       0.0       0.0       0.0\n";
         // Ball against muscle tissue; soft constraint (SOFT = 1) for soft tissue against a rigid body.
         d += "*CONTACT_AUTOMATIC_SURFACE_TO_SURFACE_ID\n         1ball-muscle\n";
-        d += "         3         1         3         3\n";
+        d += fmt::format("{:>10}         1         3         3\n", ball_id);
         d += "       0.3       0.3\n";
         d += "       1.0       1.0\n";
         d += "         1       0.1\n";

@@ -33,6 +33,11 @@ struct BicepsOptions {
     bool plate = true;                 // rigid plate (a *RIGIDWALL_PLANAR) under the muscle
     real_t output_interval = 0.1;      // ms
     real_t time_step_scale = 0.9;      // TSSFAC of *CONTROL_TIMESTEP
+    // Tendons beyond the belly's end discs (0: none, the paper's model). With tendons the end discs
+    // and tendons have the radius tendon_radius_for_force(F0) = 2.82 mm instead of 5 mm, the
+    // belly starts at x = tendon_origin, the ball is part 4 (the tendons are part 3) and the free
+    // end is the insertion tendon's end.
+    real_t tendon_origin = 0, tendon_insertion = 0;  // mm
     // Ogden set of the belly: Bosboom et al. 2001 (transverse compression in vivo, the ball's
     // loading); docs/studies/biceps.md compares it with the VIVA+ set.
     PassiveTissue passive = passive_tissue_preset("bosboom");

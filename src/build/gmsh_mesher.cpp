@@ -37,8 +37,9 @@ void set_mesh_options(real_t size) {
 }
 
 // Reads the linear tets of the current model into a TetMesh, renumbering nodes densely and
-// orienting every tet positively.
-TetMesh extract_tets() {
+// orienting every tet positively. With `volumes` (Gmsh volume tag, region), the tets are read
+// volume by volume and TetMesh::region says which volume each came from; without, all at once.
+TetMesh extract_tets(const std::vector<std::pair<int, TetRegion>>& volumes = {}) {
     std::vector<std::size_t> node_tags;
     std::vector<double> coords, params;
     gmsh::model::mesh::getNodes(node_tags, coords, params, -1, -1, false, false);
@@ -48,15 +49,20 @@ TetMesh extract_tets() {
         dense[node_tags[i]] = static_cast<index_t>(mesh.nodes.size());
         mesh.nodes.push_back({coords[3 * i], coords[3 * i + 1], coords[3 * i + 2]});
     }
-    std::vector<std::size_t> elem_tags, elem_nodes;
-    gmsh::model::mesh::getElementsByType(4, elem_tags, elem_nodes);  // 4 = 4-node tetrahedron
-    for (std::size_t e = 0; e < elem_tags.size(); ++e) {
-        std::array<index_t, 4> t{};
-        for (int k = 0; k < 4; ++k) t[k] = dense.at(elem_nodes[4 * e + k]);
-        if (tet_volume(mesh.nodes[t[0]], mesh.nodes[t[1]], mesh.nodes[t[2]], mesh.nodes[t[3]]) < 0)
-            std::swap(t[1], t[2]);
-        mesh.tets.push_back(t);
-    }
+    auto read_tets = [&](int volume) {
+        std::vector<std::size_t> elem_tags, elem_nodes;
+        gmsh::model::mesh::getElementsByType(4, elem_tags, elem_nodes, volume);  // 4 = 4-node tetrahedron
+        for (std::size_t e = 0; e < elem_tags.size(); ++e) {
+            std::array<index_t, 4> t{};
+            for (int k = 0; k < 4; ++k) t[k] = dense.at(elem_nodes[4 * e + k]);
+            if (tet_volume(mesh.nodes[t[0]], mesh.nodes[t[1]], mesh.nodes[t[2]], mesh.nodes[t[3]]) < 0)
+                std::swap(t[1], t[2]);
+            mesh.tets.push_back(t);
+        }
+        return elem_tags.size();
+    };
+    if (volumes.empty()) read_tets(-1);
+    for (const auto& [volume, region] : volumes) mesh.region.insert(mesh.region.end(), read_tets(volume), region);
     // Drop nodes no tet uses (geometry points), keeping the order of the rest.
     std::vector<index_t> used(mesh.nodes.size(), -1);
     for (const auto& t : mesh.tets)
@@ -71,6 +77,7 @@ TetMesh extract_tets() {
         for (auto& n : t) n = used[n];
         out.tets.push_back(t);
     }
+    out.region = std::move(mesh.region);
     if (out.tets.empty()) throw std::runtime_error("Gmsh produced no tetrahedra");
     return out;
 }
@@ -107,21 +114,59 @@ TetMesh mesh_fusiform(const FusiformShape& s, real_t size) {
         throw std::runtime_error(fmt::format("need 0 < end radius ({}) < maximum radius ({})", s.end_radius,
                                              s.max_radius));
     if (!(size > 0)) throw std::runtime_error(fmt::format("element size must be positive, got {}", size));
+    if (!(s.tendon_origin >= 0) || !(s.tendon_insertion >= 0))
+        throw std::runtime_error(fmt::format("tendon lengths must be zero or positive, got {} (origin) and {} (insertion)",
+                                             s.tendon_origin, s.tendon_insertion));
     return with_gmsh("meshing the fusiform muscle", [&] {
     // Lofted through circular sections: smooth, capped by planar end discs.
     const int n_sections = 17;
+    const real_t z0 = s.tendon_origin;  // the belly's origin-end disc
     std::vector<int> wires;
     for (int i = 0; i < n_sections; ++i) {
         const real_t z = s.length * i / (n_sections - 1);
-        const int circle = gmsh::model::occ::addCircle(0, 0, z, fusiform_radius(s, z));
+        const int circle = gmsh::model::occ::addCircle(0, 0, z0 + z, fusiform_radius(s, z));
         wires.push_back(gmsh::model::occ::addCurveLoop({circle}));
     }
     gmsh::vectorpair solid;
     gmsh::model::occ::addThruSections(wires, solid, -1, true, false);
+    if (!s.has_tendons()) {
+        gmsh::model::occ::synchronize();
+        set_mesh_options(size);
+        gmsh::model::mesh::generate(3);
+        return extract_tets();
+    }
+    // Tendon cylinders on the end discs, fragmented with the belly so that the junction discs
+    // are shared faces: one conforming mesh, the fibres' end nodes shared with the tendon tets.
+    gmsh::vectorpair belly;
+    for (const auto& dt : solid)
+        if (dt.first == 3) belly.push_back(dt);
+    if (belly.size() != 1) throw std::runtime_error("the lofted belly is not one volume");
+    gmsh::vectorpair tendons;
+    std::vector<TetRegion> tendon_regions;
+    if (s.tendon_origin > 0) {
+        tendons.push_back({3, gmsh::model::occ::addCylinder(0, 0, 0, 0, 0, s.tendon_origin, s.end_radius)});
+        tendon_regions.push_back(TetRegion::origin_tendon);
+    }
+    if (s.tendon_insertion > 0) {
+        tendons.push_back(
+            {3, gmsh::model::occ::addCylinder(0, 0, z0 + s.length, 0, 0, s.tendon_insertion, s.end_radius)});
+        tendon_regions.push_back(TetRegion::insertion_tendon);
+    }
+    gmsh::vectorpair fragments;
+    std::vector<gmsh::vectorpair> map;
+    gmsh::model::occ::fragment(belly, tendons, fragments, map);
     gmsh::model::occ::synchronize();
+    // map[i]: what input i (the belly, then each tendon) became; each stays one volume.
+    std::vector<std::pair<int, TetRegion>> volumes;
+    for (std::size_t i = 0; i < map.size(); ++i) {
+        const TetRegion region = i == 0 ? TetRegion::belly : tendon_regions.at(i - 1);
+        if (map[i].size() != 1 || map[i][0].first != 3)
+            throw std::runtime_error("joining the tendons to the belly did not give one volume per tissue");
+        volumes.emplace_back(map[i][0].second, region);
+    }
     set_mesh_options(size);
     gmsh::model::mesh::generate(3);
-    return extract_tets();
+    return extract_tets(volumes);
     });
 }
 

@@ -104,6 +104,72 @@ PassiveTissue passive_tissue_preset(std::string_view name) {
     throw std::runtime_error(fmt::format("unknown passive tissue set '{}': use viva or bosboom", name));
 }
 
+real_t tendon_radius_for_force(real_t peak_force) {
+    return std::sqrt(peak_force / (std::numbers::pi * k_tendon_stress_at_peak_force));
+}
+
+FusiformShape fusiform_with_tendons(real_t length, real_t max_radius, real_t end_radius, real_t tendon_origin,
+                                    real_t tendon_insertion) {
+    if (!(tendon_origin >= 0) || !(tendon_insertion >= 0))
+        throw std::runtime_error(fmt::format("tendon lengths must be zero or positive, got {} mm (origin) and {} mm "
+                                             "(insertion)",
+                                             tendon_origin, tendon_insertion));
+    if (!(tendon_origin + tendon_insertion < length))
+        throw std::runtime_error(fmt::format("the tendons ({} + {} = {} mm) are as long as the muscle ({} mm) or longer: "
+                                             "no belly is left",
+                                             tendon_origin, tendon_insertion, tendon_origin + tendon_insertion, length));
+    FusiformShape s{length - tendon_origin - tendon_insertion, max_radius, end_radius, 0.75};
+    s.tendon_origin = tendon_origin;
+    s.tendon_insertion = tendon_insertion;
+    return s;
+}
+
+namespace {
+
+// The belly's tets as a mesh of their own (node indices local), and the global index of each
+// local node.
+TetMesh belly_submesh(const TetMesh& mesh, std::vector<index_t>& global_of_local) {
+    std::vector<index_t> local(mesh.nodes.size(), -1);
+    TetMesh belly;
+    for (std::size_t e = 0; e < mesh.tets.size(); ++e)
+        if (mesh.region[e] == TetRegion::belly)
+            for (index_t n : mesh.tets[e]) local[n] = 0;
+    global_of_local.clear();
+    for (std::size_t i = 0; i < mesh.nodes.size(); ++i)
+        if (local[i] == 0) {
+            local[i] = static_cast<index_t>(belly.nodes.size());
+            belly.nodes.push_back(mesh.nodes[i]);
+            global_of_local.push_back(static_cast<index_t>(i));
+        }
+    for (std::size_t e = 0; e < mesh.tets.size(); ++e)
+        if (mesh.region[e] == TetRegion::belly) {
+            auto t = mesh.tets[e];
+            for (auto& n : t) n = local[n];
+            belly.tets.push_back(t);
+        }
+    return belly;
+}
+
+// Fibres along the belly only, from junction disc to junction disc (nodes within 1e-6 of the belly
+// length of each disc: on it), in the indices of the whole mesh; the junction nodes too.
+std::vector<Fibre> trace_belly_fibres(const MuscleSpec& spec, BuiltMuscle& out) {
+    std::vector<index_t> global;
+    const TetMesh belly = belly_submesh(out.mesh, global);
+    const FusiformShape& f = spec.fusiform;
+    const Point start{0, 0, f.tendon_origin}, end{0, 0, f.tendon_origin + f.length};
+    FibreOptions options = spec.fibres;
+    if (!(options.end_tolerance > 0)) options.end_tolerance = 1e-6 * f.length;
+    std::vector<Fibre> fibres = trace_fibres(belly, start, end, options);
+    for (auto& fibre : fibres)
+        for (auto& n : fibre.nodes) n = global[n];
+    const MuscleEnds junction = find_ends(belly, start, end, 1e-6 * f.length);
+    for (index_t n : junction.origin) out.junctions[0].push_back(global[n]);
+    for (index_t n : junction.insertion) out.junctions[1].push_back(global[n]);
+    return fibres;
+}
+
+}  // namespace
+
 BuiltMuscle build_muscle(MuscleSpec& spec) {
     if (!(spec.peak_force > 0))
         throw std::runtime_error(fmt::format("muscle '{}': peak isometric force must be positive, got {}", spec.name,
@@ -116,18 +182,32 @@ BuiltMuscle build_muscle(MuscleSpec& spec) {
                                              spec.name, spec.active.tau_act, spec.active.tau_deact));
     if (spec.passive.mu.empty() || spec.passive.mu.size() != spec.passive.alpha.size())
         throw std::runtime_error(fmt::format("muscle '{}': Ogden needs as many mu as alpha values", spec.name));
+    const bool tendons = spec.surface_triangles.empty() && spec.fusiform.has_tendons();
+    if (tendons && !(spec.tendon.young > 0 && spec.tendon.density > 0 && spec.tendon.poisson >= 0 &&
+                     spec.tendon.poisson < 0.5))
+        throw std::runtime_error(fmt::format("muscle '{}': tendon needs E > 0, density > 0 and 0 <= PR < 0.5, got E {} "
+                                             "GPa, density {} kg/mm^3, PR {}",
+                                             spec.name, spec.tendon.young, spec.tendon.density, spec.tendon.poisson));
     BuiltMuscle out;
     if (spec.surface_triangles.empty()) {
         out.mesh = mesh_fusiform(spec.fusiform, spec.element_size);
         spec.origin = {0, 0, 0};
-        spec.insertion = {0, 0, spec.fusiform.length};
+        spec.insertion = {0, 0, tendons ? spec.fusiform.total_length() : spec.fusiform.length};
     } else {
         if (distance(spec.origin, spec.insertion) <= 0)
             throw std::runtime_error(fmt::format("muscle '{}': origin and insertion coincide", spec.name));
         out.mesh = mesh_closed_surface(spec.surface_vertices, spec.surface_triangles, spec.element_size);
     }
-    out.fibres = trace_fibres(out.mesh, spec.origin, spec.insertion, spec.fibres);
+    out.fibres = tendons ? trace_belly_fibres(spec, out) : trace_fibres(out.mesh, spec.origin, spec.insertion, spec.fibres);
     out.ends = find_ends(out.mesh, spec.origin, spec.insertion, spec.fibres.end_tolerance);
+    for (std::size_t e = 0; e < out.mesh.region.size(); ++e) {
+        const auto region = out.mesh.region[e];
+        if (region == TetRegion::belly) continue;
+        const int k = region == TetRegion::origin_tendon ? 0 : 1;
+        const auto& t = out.mesh.tets[e];
+        ++out.n_tendon_tets[k];
+        out.tendon_volume[k] += tet_volume(out.mesh.nodes[t[0]], out.mesh.nodes[t[1]], out.mesh.nodes[t[2]], out.mesh.nodes[t[3]]);
+    }
     // Every fibre crosses every cross-section once, so N fibres of area A at the pennation angle
     // phi carry N A sigma0 cos(phi) along the line of action there: that is the muscle's F0.
     out.fibre_area = spec.peak_force / (static_cast<real_t>(out.fibres.size()) * spec.active.sigma0 *
@@ -142,10 +222,15 @@ BuiltMuscle build_muscle(MuscleSpec& spec) {
 }
 
 std::string muscle_keywords(const MuscleSpec& spec, const BuiltMuscle& b, const IdBase& base) {
-    const id_t tissue = base.part + 1, fibre = base.part + 2;
+    const id_t tissue = base.part + 1, fibre = base.part + 2, tendon = base.part + 3;
+    const std::size_t n_tendon_tets = b.n_tendon_tets[0] + b.n_tendon_tets[1];
     std::string s = fmt::format("$ muscle '{}': {} nodes, {} tets (part {}), {} fibres of {} trusses (part {})\n",
-                                spec.name, b.mesh.nodes.size(), b.mesh.tets.size(), tissue, b.fibres.size(),
-                                b.n_trusses, fibre);
+                                spec.name, b.mesh.nodes.size(), b.mesh.tets.size() - n_tendon_tets, tissue,
+                                b.fibres.size(), b.n_trusses, fibre);
+    if (n_tendon_tets > 0)
+        s += fmt::format("$ tendons: {} tets (part {}), origin {:.6g} mm and insertion {:.6g} mm long, radius {:.6g} mm\n",
+                         n_tendon_tets, tendon, spec.fusiform.tendon_origin, spec.fusiform.tendon_insertion,
+                         spec.fusiform.end_radius);
     s += "*NODE\n";
     for (std::size_t i = 0; i < b.mesh.nodes.size(); ++i) {
         const auto& x = b.mesh.nodes[i];
@@ -192,12 +277,24 @@ std::string muscle_keywords(const MuscleSpec& spec, const BuiltMuscle& b, const 
                                           spec.name + " activation a(t)");
     }
     s += hill_mat156_keywords(card) + activation;
+    if (n_tendon_tets > 0) {
+        const auto r = [](real_t v) { return format_fixed_field(v, 10); };
+        s += fmt::format("*PART\n{} tendons\n{:>10}{:>10}{:>10}\n", spec.name, tendon, base.section + 3,
+                         base.material + 3);
+        s += fmt::format("*SECTION_SOLID\n{:>10}{:>10}\n", base.section + 3, 10);
+        s += fmt::format("*MAT_ELASTIC_TITLE\n{} tendon ({})\n", spec.name, spec.tendon.source);
+        s += "$#     mid        ro         e        pr\n";
+        s += fmt::format("{:>10}{}{}{}\n", base.material + 3, r(spec.tendon.density), r(spec.tendon.young),
+                         r(spec.tendon.poisson));
+    }
     s += "*ELEMENT_SOLID\n";
     for (std::size_t e = 0; e < b.mesh.tets.size(); ++e) {
         const auto& t = b.mesh.tets[e];
         const id_t n4 = base.node + t[3] + 1;
+        const bool in_tendon = !b.mesh.region.empty() && b.mesh.region[e] != TetRegion::belly;
         s += fmt::format("{:>8}{:>8}{:>8}{:>8}{:>8}{:>8}{:>8}{:>8}{:>8}{:>8}\n", base.element + static_cast<id_t>(e) + 1,
-                         tissue, base.node + t[0] + 1, base.node + t[1] + 1, base.node + t[2] + 1, n4, n4, n4, n4, n4);
+                         in_tendon ? tendon : tissue, base.node + t[0] + 1, base.node + t[1] + 1, base.node + t[2] + 1,
+                         n4, n4, n4, n4, n4);
     }
     s += "*ELEMENT_BEAM\n";
     id_t eid = base.element + static_cast<id_t>(b.mesh.tets.size());
@@ -212,7 +309,20 @@ std::string muscle_keywords(const MuscleSpec& spec, const BuiltMuscle& b, const 
 }
 
 std::string muscle_report(const MuscleSpec& spec, const BuiltMuscle& b) {
-    const real_t volume_fraction = b.fibre_volume / b.quality.total_volume;
+    const real_t tendon_volume = b.tendon_volume[0] + b.tendon_volume[1];
+    const real_t volume_fraction = b.fibre_volume / (b.quality.total_volume - tendon_volume);
+    std::string tendons;
+    if (b.n_tendon_tets[0] + b.n_tendon_tets[1] > 0) {
+        const FusiformShape& f = spec.fusiform;
+        const real_t area = std::numbers::pi * f.end_radius * f.end_radius;
+        const real_t stress = spec.peak_force / area;  // GPa at F0
+        tendons = fmt::format(
+            "  tendons: origin {:.6g} mm ({} tets, {:.6g} mm^3), insertion {:.6g} mm ({} tets, {:.6g} mm^3), "
+            "radius {:.4g} mm\n"
+            "    belly {:.6g} mm; at the peak force the tendons carry {:.4g} MPa, strain {:.3g} % (E {:.4g} GPa)\n",
+            f.tendon_origin, b.n_tendon_tets[0], b.tendon_volume[0], f.tendon_insertion, b.n_tendon_tets[1],
+            b.tendon_volume[1], f.end_radius, f.length, stress * 1e3, 100 * stress / spec.tendon.young, spec.tendon.young);
+    }
     return fmt::format(
         "muscle {}\n"
         "  nodes {}, tetrahedra {} (volume {:.6g} mm^3)\n"
@@ -220,13 +330,13 @@ std::string muscle_report(const MuscleSpec& spec, const BuiltMuscle& b) {
         "  fibres {} ({} trusses) at {:.4g} deg pennation, area {:.6g} mm^2 each, total peak force {:.6g} kN\n"
         "    along the line of action\n"
         "  fibre volume / tissue volume {:.4f} (fibre areas sum to PCSA / cos(pennation); the fibres overlap the tets, as in the paper)\n"
-        "  origin nodes {}, insertion nodes {}\n",
+        "  origin nodes {}, insertion nodes {}\n{}",
         spec.name, b.mesh.nodes.size(), b.mesh.tets.size(), b.quality.total_volume, b.quality.min_quality,
         b.quality.mean_quality, b.quality.max_quality, b.fibres.size(), b.n_trusses, spec.fibres.pennation_deg,
         b.fibre_area, b.fibre_area * spec.active.sigma0 * static_cast<real_t>(b.fibres.size()) *
                           std::cos(spec.fibres.pennation_deg * std::numbers::pi / 180),
         volume_fraction, b.ends.origin.size(),
-        b.ends.insertion.size());
+        b.ends.insertion.size(), tendons);
 }
 
 }  // namespace myodyn::build

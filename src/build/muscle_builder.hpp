@@ -48,6 +48,35 @@ struct PassiveTissue {
 // Throws std::runtime_error naming the valid sets for any other name.
 PassiveTissue passive_tissue_preset(std::string_view name);
 
+// Tendons of the fusiform shape (FusiformShape::tendon_origin/_insertion), *MAT_ELASTIC tets.
+// Young's modulus 1.2 GPa: human tibialis anterior tendon in vivo at maximal isometric load
+// (Maganaris & Paul 1999, J Physiol 521:307; 1.16 GPa for the gastrocnemius tendon, Maganaris &
+// Paul 2002, J Biomech 35:1639). Isotropic: only the axial modulus is measured; real tendon is
+// far softer across its fibres, which a tendon loaded along its axis hardly feels. Density
+// 1120 kg/m^3, a usual value for tendon (later studies citing Ker 1981, J Exp Biol 93:283, quote
+// 1120 or 1220 kg/m^3; the tendons' mass hardly matters here). The tendon's cross-section is the
+// end disc (tendon_radius_for_force gives a sensible one).
+struct TendonTissue {
+    real_t density = 1.12e-6;  // kg/mm^3
+    real_t young = 1.2;        // GPa
+    real_t poisson = 0.4;      // isotropic approximation (see above)
+    std::string source = "Maganaris & Paul 1999 in-vivo tendon modulus";  // written into the material title
+};
+
+// Tendon stress at the muscle's peak isometric force: 25 MPa, the human tibialis anterior
+// tendon at maximal isometric load in vivo (Maganaris & Paul 1999: 530 N, 25 MPa, 2.5 % strain).
+inline constexpr real_t k_tendon_stress_at_peak_force = 0.025;  // GPa
+
+// Radius of a circular tendon that carries `peak_force` (kN) at k_tendon_stress_at_peak_force:
+// sqrt(F0 / (pi sigma_T)), mm (e.g. 2.82 mm for the biceps long head's 624 N).
+real_t tendon_radius_for_force(real_t peak_force);
+
+// The fusiform shape from its whole origin-to-insertion length (belly plus tendons): the belly is
+// what the tendons leave, length - tendon_origin - tendon_insertion. Throws std::runtime_error
+// naming the numbers for a negative tendon length or tendons as long as the muscle or longer.
+FusiformShape fusiform_with_tendons(real_t length, real_t max_radius, real_t end_radius, real_t tendon_origin,
+                                    real_t tendon_insertion);
+
 // Active part, *MAT_156 (units: GPa, ms).
 struct ActiveFibres {
     real_t sigma0 = 6.24e-4;           // PIS, GPa: 62.4 N/cm^2, mean specific tension of Table 1
@@ -80,6 +109,7 @@ struct MuscleSpec {
     real_t peak_force = 0;             // kN: the muscle's peak isometric force
     PassiveTissue passive;
     ActiveFibres active;
+    TendonTissue tendon;               // used when fusiform.has_tendons()
 };
 
 struct BuiltMuscle {
@@ -90,10 +120,19 @@ struct BuiltMuscle {
     MeshQuality quality;
     real_t fibre_volume = 0;          // sum of truss lengths x area
     std::size_t n_trusses = 0;
+    // Tendons (fusiform shape with tendons; zero without): tets and volume of each.
+    std::size_t n_tendon_tets[2] = {0, 0};  // origin, insertion
+    real_t tendon_volume[2] = {0, 0};       // mm^3
+    std::vector<index_t> junctions[2];      // nodes on the origin / insertion muscle-tendon junction disc
 };
 
 // Meshes and traces. Throws std::runtime_error with a clear message for bad input (zero force,
-// origin = insertion, impossible shape, open surface).
+// origin = insertion, impossible shape, negative tendon length, open surface).
+//
+// Tendons: the fibres run along the belly only, from the origin junction disc to the insertion
+// one; their end nodes are nodes of the tendon tets (one conforming mesh), so the fibres' force
+// reaches the origin and insertion node sets through the tendons, in series with them as in the
+// muscle-tendon unit (docs/studies/muscle_builder.md, "Tendons").
 BuiltMuscle build_muscle(MuscleSpec& spec);
 
 // Id ranges used in the written cards, so that several muscles can share one deck.
@@ -103,7 +142,8 @@ struct IdBase {
 
 // Keyword cards of the muscle (no *KEYWORD/*END): *NODE, *PART x2, *SECTION_SOLID/_BEAM,
 // *MAT_OGDEN_RUBBER, *MAT_156 + curves, *ELEMENT_SOLID, *ELEMENT_BEAM, *SET_NODE_LIST_TITLE for
-// origin (set base+1) and insertion (base+2). Ids are base + 1, 2, ...; curve ids base.curve + 1, 2
+// origin (set base+1) and insertion (base+2); with tendons also part, section and *MAT_ELASTIC
+// base + 3 for both tendons. Ids are base + 1, 2, ...; curve ids base.curve + 1, 2
 // (SVS, SVR), + 3 (activation curve) or + 3..6 (excitation, filter function, filter, clamp),
 // + 7 (the *MAT_181 force-deflection curve).
 std::string muscle_keywords(const MuscleSpec& spec, const BuiltMuscle& built, const IdBase& base);

@@ -11,9 +11,13 @@ namespace myodyn::build {
 
 using Point = std::array<real_t, 3>;
 
+// Which tissue a tet of a meshed muscle belongs to.
+enum class TetRegion : unsigned char { belly = 0, origin_tendon = 1, insertion_tendon = 2 };
+
 struct TetMesh {
     std::vector<Point> nodes;                 // (n_nodes) coordinates
     std::vector<std::array<index_t, 4>> tets; // (n_tets) corner node indices, positive volume
+    std::vector<TetRegion> region;            // (n_tets) tissue of each tet; empty: all one region (belly)
 };
 
 // Signed volume of a tet (positive when n4 is on the right-hand side of n1 n2 n3).
