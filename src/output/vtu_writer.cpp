@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <condition_variable>
+#include <exception>
+#include <mutex>
+#include <thread>
 #include <cstdint>
 #include <filesystem>
 #include <span>
@@ -10,6 +14,7 @@
 #include <variant>
 
 #include <fmt/format.h>
+#include <omp.h>
 #include <zlib.h>
 
 #include "element/truss_muscle.hpp"
@@ -229,6 +234,7 @@ struct VtuEncoder::Layout {
     bool hourglass = false;                 // the model has blocks with hourglass control (hex8 ELFORM 1)
     std::vector<ArraySpec> arrays;
     std::vector<double> f64;           // TimeValue (1), displacement, velocity, contact_force (n_nodes x 3 each)
+    std::vector<double> accel, points; // (n_nodes x 3 each) the State's a and x, captured
     std::vector<float> f32;            // cell arrays (n_elements x components each), in file order
     std::vector<std::size_t> block_array, block_first;  // (n_blocks) array and first byte of each block
     std::vector<std::size_t> block_size;                // (n_blocks) compressed size in this state
@@ -274,6 +280,8 @@ VtuEncoder::Layout::Layout(const Model& model) : m(model), fixed(static_arrays(m
     arrays.push_back({"Cells", "offsets", "Int64", 1, &fixed.offsets});
     arrays.push_back({"Cells", "types", "UInt8", 1, &fixed.types});
     f64.assign(1 + 3 * n3, 0.0);
+    accel.assign(n3, 0.0);
+    points.assign(n3, 0.0);
     f32.assign((8 + (trusses ? 2 : 0) + (muscles ? 3 : 0) + (hourglass ? 1 : 0)) * ne, 0.0f);
     block_size.assign(block_array.size(), 0);
     staging.resize(block_array.size() * k_block_capacity);
@@ -293,8 +301,8 @@ void VtuEncoder::Layout::add_state_array(const char* parent, const char* name, c
     arrays.push_back(a);
 }
 
-// The raw bytes of the state arrays: point data in f64 (acceleration and points straight from
-// the State), cell data in f32.
+// The raw bytes of the state arrays: point data in f64, acceleration and points (copies of the
+// State's), cell data in f32.
 void VtuEncoder::Layout::fill(const State& s) {
     const std::size_t n3 = 3 * us(m.n_nodes());
     f64[0] = s.time;
@@ -309,6 +317,8 @@ void VtuEncoder::Layout::fill(const State& s) {
         disp[k] = s.x[k] - m.x0[k];
         vel[k] = velocity_at_time(s, k);
         fc[k] = contact ? s.f_contact[k] : 0.0;
+        accel[k] = s.a[k];
+        points[k] = s.x[k];
     }
     fill_cells(s);
     // Raw bytes of each state array, in the order the constructor added them.
@@ -318,9 +328,9 @@ void VtuEncoder::Layout::fill(const State& s) {
         if (a.compressed) continue;
         const std::string_view name = a.name;
         if (name == "acceleration") {
-            a.raw = reinterpret_cast<const char*>(s.a.data());
+            a.raw = reinterpret_cast<const char*>(accel.data());
         } else if (name == "points") {
-            a.raw = reinterpret_cast<const char*>(s.x.data());
+            a.raw = reinterpret_cast<const char*>(points.data());
         } else if (a.parent == std::string_view("CellData")) {
             a.raw = f32_at;
             f32_at += a.bytes;
@@ -468,7 +478,13 @@ VtuEncoder::VtuEncoder(const Model& m) : layout_(std::make_unique<Layout>(m)) {}
 VtuEncoder::~VtuEncoder() = default;
 
 std::span<const std::string_view> VtuEncoder::encode_pieces(const State& s) {
-    layout_->fill(s);
+    capture(s);
+    return encode_captured();
+}
+
+void VtuEncoder::capture(const State& s) { layout_->fill(s); }
+
+std::span<const std::string_view> VtuEncoder::encode_captured() {
     layout_->compress();
     layout_->assemble();
     return layout_->pieces;
@@ -495,12 +511,98 @@ std::string encode_pvd(const std::vector<std::pair<real_t, std::string>>& states
     return out + "  </Collection>\n</VTKFile>\n";
 }
 
+// The writer thread: one job at a time (encode the captured state, write it, write the .pvd).
+class VtuSeries::Worker {
+public:
+    Worker() : thread_([this] { loop(); }) {}
+    ~Worker() {
+        {
+            std::lock_guard lock(mutex_);
+            stop_ = true;
+        }
+        wake_.notify_all();
+        thread_.join();
+    }
+    Worker(const Worker&) = delete;
+    Worker& operator=(const Worker&) = delete;
+
+    // Waits for the job in flight; rethrows its error (once).
+    void wait() {
+        std::unique_lock lock(mutex_);
+        done_.wait(lock, [&] { return !busy_; });
+        if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
+    }
+    // Starts a job (the previous one must be finished: call wait() first).
+    void submit(VtuEncoder* encoder, std::string vtu_path, std::string pvd_path, std::string pvd) {
+        {
+            std::lock_guard lock(mutex_);
+            job_ = {encoder, std::move(vtu_path), std::move(pvd_path), std::move(pvd)};
+            busy_ = true;
+        }
+        wake_.notify_all();
+    }
+
+private:
+    struct Job {
+        VtuEncoder* encoder = nullptr;
+        std::string vtu_path, pvd_path, pvd;
+    };
+    void loop() {
+        // One thread for the blocks' compression: the solver's threads keep their cores.
+        omp_set_num_threads(1);
+        for (;;) {
+            Job job;
+            {
+                std::unique_lock lock(mutex_);
+                wake_.wait(lock, [&] { return busy_ || stop_; });
+                if (!busy_) return;  // stopping with nothing left to write
+                job = std::move(job_);
+            }
+            std::exception_ptr error;
+            try {
+                write_file_atomically(job.vtu_path, job.encoder->encode_captured());
+                write_file_atomically(job.pvd_path, job.pvd);  // only once the state is on disk
+            } catch (...) {
+                error = std::current_exception();
+            }
+            {
+                std::lock_guard lock(mutex_);
+                error_ = error;
+                busy_ = false;
+            }
+            done_.notify_all();
+        }
+    }
+    std::mutex mutex_;
+    std::condition_variable wake_, done_;
+    Job job_;
+    bool busy_ = false, stop_ = false;
+    std::exception_ptr error_;
+    std::thread thread_;  // last: started once the members above exist
+};
+
+VtuSeries::VtuSeries(std::string dir, real_t interval, bool asynchronous)
+    : dir_(std::move(dir)), clock_(interval), worker_(asynchronous ? std::make_unique<Worker>() : nullptr) {}
+
+VtuSeries::~VtuSeries() = default;  // the worker finishes the state in flight, then stops
+
+void VtuSeries::flush() const {
+    if (worker_) worker_->wait();
+}
+
 void VtuSeries::write_state(const Model& m, const State& s) {
     const std::string name = fmt::format("states/state_{:05d}.vtu", states_.size());
     if (!encoder_) encoder_ = std::make_unique<VtuEncoder>(m);
-    write_file_atomically(dir_ + "/" + name, encoder_->encode_pieces(s));
+    if (!worker_) {
+        write_file_atomically(dir_ + "/" + name, encoder_->encode_pieces(s));
+        states_.emplace_back(s.time, name);
+        write_file_atomically(dir_ + "/states.pvd", encode_pvd(states_));
+        return;
+    }
+    worker_->wait();  // the encoder's buffers are free again
+    encoder_->capture(s);
     states_.emplace_back(s.time, name);
-    write_file_atomically(dir_ + "/states.pvd", encode_pvd(states_));
+    worker_->submit(encoder_.get(), dir_ + "/" + name, dir_ + "/states.pvd", encode_pvd(states_));
 }
 
 void VtuSeries::on_start(const Model& m, const State& s) {
@@ -519,9 +621,11 @@ void VtuSeries::on_cycle(const Model& m, const State& s) {
 
 void VtuSeries::on_finish(const Model& m, const State& s, solver::RunStatus) {
     if (clock_.interval() > 0 && !clock_.wrote_at(s.time)) write_state(m, s);
+    flush();  // every state on disk when the run ends
 }
 
 void VtuSeries::save_resume(ByteWriter& w) const {
+    flush();  // the checkpoint lists only states on disk
     clock_.save(w);
     w.put<std::uint64_t>(states_.size());
     for (const auto& [t, file] : states_) {

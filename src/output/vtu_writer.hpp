@@ -38,6 +38,11 @@ public:
 
     // The file of one state as consecutive pieces, valid until the next call.
     std::span<const std::string_view> encode_pieces(const State& state);
+    // The same in two steps: capture copies what the file needs from the State into the
+    // encoder's buffers (the State may change afterwards); encode_captured compresses and lays out
+    // the captured state (may run on another thread; pieces valid until the next capture).
+    void capture(const State& state);
+    std::span<const std::string_view> encode_captured();
     // The same file in one string.
     std::string encode(const State& state);
 
@@ -55,9 +60,22 @@ std::string encode_pvd(const std::vector<std::pair<real_t, std::string>>& states
 // Writes DIR/states/state_NNNNN.vtu at the requested interval (t = 0, the first cycle at or
 // after each k * interval, the final state) and rewrites DIR/states.pvd after each; both through
 // a temporary file and a rename.
+//
+// Asynchronous (the default): at an output time the solver's thread only captures the state
+// (VtuEncoder::capture: derived fields and copies, no compression); a writer thread compresses
+// it, writes the .vtu, then the .pvd that lists it, while the solver goes on. At most one state
+// is in flight: the next output time first waits for it, so memory is one encoder's buffers.
+// The files are the same bytes as written synchronously. A writer error is thrown on the
+// solver's thread at the next output time or at the end. A checkpoint (save_resume) first waits
+// for the state in flight, so a restart never lists a state that is not on disk; a SIGKILL may
+// lose the one state in flight, never leaving a partial file under a real name (tmp + rename) or
+// a .pvd entry without its file.
 class VtuSeries final : public OutputWriter {
 public:
-    VtuSeries(std::string dir, real_t interval) : dir_(std::move(dir)), clock_(interval) {}
+    VtuSeries(std::string dir, real_t interval, bool asynchronous = true);
+    ~VtuSeries() override;
+    VtuSeries(const VtuSeries&) = delete;
+    VtuSeries& operator=(const VtuSeries&) = delete;
     void on_start(const Model& model, const State& state) override;
     void on_cycle(const Model& model, const State& state) override;
     void on_finish(const Model& model, const State& state, solver::RunStatus status) override;
@@ -68,12 +86,17 @@ public:
 
     const std::vector<std::pair<real_t, std::string>>& states() const { return states_; }
 
+    // Waits until the state in flight (if any) is on disk; rethrows the writer's error.
+    void flush() const;
+
 private:
+    class Worker;
     void write_state(const Model& model, const State& state);
     std::string dir_;
     OutputClock clock_;
     std::vector<std::pair<real_t, std::string>> states_;
     std::unique_ptr<VtuEncoder> encoder_;
+    std::unique_ptr<Worker> worker_;  // null: synchronous
     bool resumed_ = false;
 };
 

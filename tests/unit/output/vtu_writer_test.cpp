@@ -5,9 +5,11 @@
 
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <map>
 #include <regex>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <omp.h>
 #include <zlib.h>
@@ -191,6 +193,68 @@ TEST(VtuWriter, PvdListsStatesWithTheirTimes) {
     EXPECT_NE(pvd.find("<VTKFile type=\"Collection\""), std::string::npos);
     EXPECT_NE(pvd.find("<DataSet timestep=\"0.25\" group=\"\" part=\"0\" file=\"states/state_00001.vtu\"/>"),
               std::string::npos);
+}
+
+// A small moving, stressed model run with a VtuSeries (asynchronous or not) into `dir`.
+void run_with_series(const std::string& dir, bool asynchronous, real_t interval) {
+    test::TetBox box{6, 4, 3, 1, 1, 1};
+    std::string deck = "*KEYWORD\n*CONTROL_TERMINATION\n0.02\n" + box.mesh_cards(1) +
+                       test::elastic_solid_part(1, 1e-6, 1, 0.3) + "*INITIAL_VELOCITY_NODE\n";
+    for (int i = 0; i <= box.nx; ++i)
+        for (int j = 0; j <= box.ny; ++j) deck += fmt::format("{},0.1,0.05,{}\n", box.node_id(i, j, box.nz), 0.01 * i);
+    const Model m = test::compile_text(deck + "*END\n");
+    VtuSeries series(dir, interval, asynchronous);
+    solver::Observer* obs[1] = {&series};
+    solver::RunOptions options;
+    options.threads = 1;
+    State s;
+    Workspace ws;
+    const solver::RunResult r = solver::run(m, s, ws, std::span<solver::Observer* const>(obs, 1), options);
+    ASSERT_EQ(r.status, solver::RunStatus::normal) << r.message;
+    EXPECT_GT(series.states().size(), 10u);
+}
+
+TEST(VtuSeries, AsynchronousWritingGivesTheSameFilesAsSynchronous) {
+    const std::string sync_dir = test::temp_dir("vtu_series_sync"), async_dir = test::temp_dir("vtu_series_async");
+    run_with_series(sync_dir, false, 0.001);
+    run_with_series(async_dir, true, 0.001);
+    std::size_t files = 0;
+    for (const auto& entry : std::filesystem::recursive_directory_iterator(sync_dir)) {
+        if (!entry.is_regular_file()) continue;
+        const std::string rel = std::filesystem::relative(entry.path(), sync_dir).string();
+        EXPECT_EQ(rel.find(".tmp"), std::string::npos) << rel;
+        ASSERT_TRUE(std::filesystem::exists(async_dir + "/" + rel)) << rel;
+        EXPECT_EQ(test::read_file(entry.path().string()), test::read_file(async_dir + "/" + rel)) << rel;
+        ++files;
+    }
+    std::size_t async_files = 0;
+    for (const auto& entry : std::filesystem::recursive_directory_iterator(async_dir)) async_files += entry.is_regular_file();
+    EXPECT_EQ(files, async_files);
+    EXPECT_GT(files, 11u);  // states.pvd and the states
+}
+
+TEST(VtuSeries, WriterErrorsReachTheSolversThread) {
+    test::TetBox box{2, 2, 2, 1, 1, 1};
+    const Model m = test::compile_text("*KEYWORD\n" + box.mesh_cards(1) + test::elastic_solid_part(1, 1e-6, 1, 0.3) + "*END\n");
+    State s;
+    Workspace ws;
+    ws.end_time = 1;
+    solver::initialise(m, s, ws);
+    const std::string dir = test::temp_dir("vtu_series_error");
+    VtuSeries series(dir, 0.1, true);
+    series.on_start(m, s);  // state 0, written by the writer thread
+    series.flush();
+    EXPECT_TRUE(std::filesystem::exists(dir + "/states/state_00000.vtu"));
+    std::filesystem::remove_all(dir + "/states");  // the next state cannot be written
+    s.time = 0.1;
+    series.on_cycle(m, s);  // captured and handed over: no error yet
+    try {
+        series.flush();
+        FAIL() << "no error";
+    } catch (const std::runtime_error& e) {
+        EXPECT_NE(std::string(e.what()).find("state_00001.vtu.tmp"), std::string::npos) << e.what();
+    }
+    series.flush();  // reported once
 }
 
 }  // namespace
