@@ -4,12 +4,14 @@
 //                  run, ids and topology compressed too
 //   VtuState       a later state (VtuEncoder reused: point and cell data only)
 //   VtuWrite       a later state encoded and written through a temporary file and a rename
-//   RunOutput/N    a whole run of a 12,000-tet block (a deck read like `myodyn run` reads it:
+//   RunOutput/N/A  a whole run of a 12,000-tet block (a deck read like `myodyn run` reads it:
 //                  bottom fixed, top moving) for about N cycles, once without writers and once
 //                  with every writer `myodyn run` makes (CSV and LS-DYNA ASCII histories of 10
 //                  nodes and 10 tets at ENDTIM/100, 101 VTU states); the two runs alternate, and
 //                  the counters give each run's process CPU time, the overhead in percent from
-//                  their difference, and from the time spent inside the writers (writers_pct)
+//                  their difference, and from the time spent inside the writers (writers_pct);
+//                  A = 1: VTU states written by the writer thread (the default), 0: synchronously;
+//                  wall_overhead_pct: the same from the two runs' wall times
 // Run: build/release/bench/bench_output --benchmark_counters_tabular=true
 #include <algorithm>
 #include <chrono>
@@ -177,7 +179,7 @@ void BM_RunOutput(benchmark::State& st) {
     solver::RunOptions opt;
     opt.threads = 1;
     opt.end_time = t_end;
-    double plain = 0, with_output = 0, in_writers = 0, run_wall = 0;
+    double plain = 0, with_output = 0, in_writers = 0, run_wall = 0, plain_wall = 0;
     std::int64_t cycles = 0, states = 0;
     for (auto _ : st) {
         for (const bool output : {false, true}) {
@@ -191,7 +193,7 @@ void BM_RunOutput(benchmark::State& st) {
             if (output) {
                 writers = output::make_csv_histories(m, out, t_end);
                 for (auto& w : output::make_ascii_histories(m, out, t_end, &ws)) writers.push_back(std::move(w));
-                writers.push_back(std::make_unique<output::VtuSeries>(out, every));
+                writers.push_back(std::make_unique<output::VtuSeries>(out, every, st.range(1) != 0));
             }
             TimedObservers timed(writers);
             solver::Observer* obs[1] = {&timed};
@@ -199,7 +201,7 @@ void BM_RunOutput(benchmark::State& st) {
             if (output) states = static_cast<std::int64_t>(dynamic_cast<output::VtuSeries&>(*writers.back()).states().size());
             writers.clear();  // files closed
             (output ? with_output : plain) += process_cpu_seconds() - t0;
-            if (output) run_wall += wall_seconds() - wall0;
+            (output ? run_wall : plain_wall) += wall_seconds() - wall0;
             in_writers += timed.seconds;
             cycles = r.cycles;
         }
@@ -213,6 +215,9 @@ void BM_RunOutput(benchmark::State& st) {
     // machine) and, within the run with output, the time inside the writers over the rest.
     st.counters["overhead_pct"] = 100.0 * (with_output / plain - 1.0);
     st.counters["writers_pct"] = 100.0 * in_writers / (run_wall - in_writers);
+    // What a user waits for: the wall time of the run with output over the run without (the
+    // writer thread's work is hidden when a core is free for it).
+    st.counters["wall_overhead_pct"] = 100.0 * (run_wall / plain_wall - 1.0);
     st.counters["ms_per_state"] = 1e3 * in_writers / n / static_cast<double>(std::max<std::int64_t>(states, 1));
     std::filesystem::remove_all(dir);
 }
@@ -222,6 +227,7 @@ void BM_RunOutput(benchmark::State& st) {
 BENCHMARK(BM_VtuFirstState)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_VtuState)->Unit(benchmark::kMillisecond)->Iterations(5);
 BENCHMARK(BM_VtuWrite)->Unit(benchmark::kMillisecond)->Iterations(5);
-BENCHMARK(BM_RunOutput)->Unit(benchmark::kSecond)->Iterations(3)->Arg(2000)->Arg(10000);
+// Args: cycles, VTU states asynchronous (1) or written on the solver's thread (0).
+BENCHMARK(BM_RunOutput)->Unit(benchmark::kSecond)->Iterations(3)->Args({2000, 0})->Args({2000, 1})->Args({10000, 0})->Args({10000, 1});
 
 BENCHMARK_MAIN();
