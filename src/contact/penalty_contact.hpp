@@ -59,6 +59,14 @@ struct ContactParameters {
     real_t search_margin = 0.3;     // search margin as a fraction of the mean master segment size
 };
 
+// A contact surface as the deck named it (io::write_deck writes it back; `Surface` is built from it).
+struct SurfaceSource {
+    int type = 3;                           // 0 segment set, 2 part set, 3 part, 4 node set, 5 all parts
+    std::vector<id_t> parts;                // types 2, 3: part ids, in the set's order
+    std::vector<index_t> nodes;             // type 4: node indices, ascending
+    std::vector<SegmentNodes> segments;     // type 0: node indices as given (N4 = N3: triangle)
+};
+
 struct ContactInterface {
     id_t id = 0;
     std::string title;
@@ -66,6 +74,7 @@ struct ContactInterface {
     bool automatic = true;
     Surface a;   // slave side (SURFA)
     Surface b;   // master side (SURFB); unused for single surface
+    SurfaceSource source_a, source_b;
     ContactParameters p;
     SourceLoc loc;
 };

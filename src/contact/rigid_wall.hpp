@@ -39,6 +39,10 @@ struct RigidWall {
     real_t birth = 0, death = 1e20;
     real_t penalty_scale = 1;            // RWPNAL * RWKSF for penalty nodes
     real_t behind_tolerance = 0;         // a node more than this behind the wall is on the other side
+    // As the deck gave them (io::write_deck): the head points of the normal and of the edge l,
+    // and RWKSF (penalty_scale = RWKSF * RWPNAL once rigid-body nodes are assigned).
+    std::array<real_t, 3> head{}, l_head{};
+    real_t rwksf = 1;
 };
 
 // A wall from the card values: tail, head (normal direction) and, for _FINITE, the head of the

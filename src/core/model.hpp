@@ -123,6 +123,13 @@ struct Part {
     bool averaged = false;
     bool has_contact_card = false;
     PartContactCard contact{};
+    // The deck's SECID and MID: `section` / `material` are k_no_index when myodyn has no law for
+    // them (*MAT_NULL, ... in unsimulated_materials), and io::write_deck still names them.
+    id_t section_id = 0, material_id = 0;
+    // *PART_INERTIA: the mass properties as read (inertia tensor in global axes), which replace
+    // the elements' (the rigid body is built from them).
+    bool has_inertia = false;
+    rigid::InertiaOverride inertia{};
 };
 
 // Elements of one part: one element type, one section, one material.
@@ -182,6 +189,15 @@ struct ControlSettings {
     // *CONTROL_UNITS LENGTH TIME MASS TEMP as written (e.g. "mm" "ms" "kg"); empty without the
     // card. Names only: nothing is converted; the output labels axes with them.
     std::string unit_length, unit_time, unit_mass, unit_temperature;
+};
+
+// *CONTROL_CONTACT card 1 as used: SLSFAC and PENOPT reach every contact interface's
+// parameters, RWPNAL the rigid walls' penalty on rigid-body nodes.
+struct ControlContact {
+    bool given = false;
+    real_t slsfac = 0.1;
+    real_t rwpnal = 0;
+    int penopt = 1;
 };
 
 // One *DATABASE_<file> request: interval 0 = not requested.
@@ -376,6 +392,7 @@ struct Model {
     std::vector<PrescribedMotion> prescribed_motions;  // *BOUNDARY_PRESCRIBED_MOTION_NODE/_SET, per node and dof
 
     ControlSettings control;
+    ControlContact control_contact;
     OutputRequests output;
 
     // Rigid bodies (*MAT_RIGID parts, nodal rigid bodies), rigid walls and contact interfaces

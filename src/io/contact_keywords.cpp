@@ -211,6 +211,7 @@ PartInertiaCard read_part_inertia(const Deck& deck, const KeywordBlock& kw) {
     p.pid = a.required_id(0, IdKind::part);
     p.secid = a.required_id(1, IdKind::other);
     p.mid = a.required_id(2, IdKind::material);
+    p.hgid = a.id(4, IdKind::other, 0);  // as on *PART
     p.loc = a.loc();
     Fields b(deck, kw, card(deck, kw, 2, "XC YC ZC TM IRCS NODEID"), {"XC", "YC", "ZC", "TM", "IRCS", "NODEID"});
     p.com = b.position(0);

@@ -32,7 +32,7 @@ struct MatRigidCard {
 // VTX VTY VTZ VRX VRY VRZ; (IRCS = 1: XL YL ZL XLIP YLIP ZLIP CID).
 struct PartInertiaCard {
     std::string title;
-    id_t pid = 0, secid = 0, mid = 0;
+    id_t pid = 0, secid = 0, mid = 0, hgid = 0;
     Real3 com{};
     real_t mass = 0;
     int ircs = 0;

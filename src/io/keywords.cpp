@@ -446,6 +446,7 @@ const std::vector<KeywordSpec>& keyword_table() {
         {"PART_INERTIA", {}, [](const Context& c) {
              const PartInertiaCard p = read_part_inertia(c.deck, c.kw);
              c.raw.parts.push_back(RawPart{p.pid, p.secid, p.mid, p.title, p.loc});
+             c.raw.parts.back().hgid = p.hgid;
              c.raw.mech.inertias.push_back(p);
          }},
         {"RIGIDWALL_PLANAR", {"ID", "FINITE", "FORCES", "MOVING", "ORTHO"},

@@ -110,6 +110,8 @@ struct Mechanics {
     void contacts();
     contact::Surface surface(id_t id, int type, bool slave_side, const ContactCard& c, const std::string& kw,
                              const char* field) const;
+    contact::SurfaceSource surface_source(id_t id, int type, const ContactCard& c, const std::string& kw,
+                                          const char* field) const;
 };
 
 // Lumped nodal masses of the deformable and rigid elements (tets: V/4 a corner; 8-node solids:
@@ -255,16 +257,21 @@ void Mechanics::rigid_bodies() {
         o.v = p.v;
         o.w = p.w;
         builder.set_inertia(body, o);
+        Part& part = m.parts[us(this->part(p.pid, p.loc, "PART_INERTIA", "PID"))];
+        part.has_inertia = true;
+        part.inertia = o;
         if (has_inertia.size() <= us(body)) has_inertia.resize(us(body) + 1, false);
         has_inertia[us(body)] = true;
     }
+    std::vector<rigid::ExtraNodeRecord> extra_records;
+    std::vector<rigid::NodalRigidBodyRecord> nodal_records;
     for (const NodalRigidBodyCard& c : mech.nodal_rigid_bodies) {
         if (builder.find_body(c.pid) != k_no_index)
             throw InputError(c.loc, "CONSTRAINED_NODAL_RIGID_BODY", "PID",
                              fmt::format("PID {} is already a rigid body (a *MAT_RIGID part or another nodal rigid body)", c.pid));
         const index_t body = builder.add_body(c.pid, c.loc);
-        for (index_t n : node_set(c.nsid, c.loc, "CONSTRAINED_NODAL_RIGID_BODY", "NSID"))
-            builder.add_extra_node(body, n, nodal_mass[us(n)]);
+        nodal_records.push_back({c.pid, node_set(c.nsid, c.loc, "CONSTRAINED_NODAL_RIGID_BODY", "NSID")});
+        for (index_t n : nodal_records.back().nodes) builder.add_extra_node(body, n, nodal_mass[us(n)]);
     }
     for (const ExtraNodesCard& c : mech.extra_nodes) {
         const char* kw = c.is_set ? "CONSTRAINED_EXTRA_NODES_SET" : "CONSTRAINED_EXTRA_NODES_NODE";
@@ -275,7 +282,11 @@ void Mechanics::rigid_bodies() {
         const bool inertia_body = us(body) < has_inertia.size() && has_inertia[us(body)];
         const std::vector<index_t> nodes =
             c.is_set ? node_set(c.target, c.loc, kw, "NSID") : std::vector<index_t>{node(c.target, c.loc, kw, "NID")};
-        for (index_t n : nodes) builder.add_extra_node(body, n, nodal_mass[us(n)], !inertia_body || c.iflag == 1);
+        for (index_t n : nodes) {
+            const bool add_mass = !inertia_body || c.iflag == 1;
+            builder.add_extra_node(body, n, nodal_mass[us(n)], add_mass);
+            extra_records.push_back({c.pid, n, add_mass});
+        }
     }
     for (const RigidBodyMergeCard& c : mech.merges) {
         if (is_skipped(c.lead, "CONSTRAINED_RIGID_BODIES", c.loc) || is_skipped(c.constrained, "CONSTRAINED_RIGID_BODIES", c.loc))
@@ -305,6 +316,8 @@ void Mechanics::rigid_bodies() {
     }
     if (builder.n_bodies() == 0) return;
     m.rigid = builder.build(m.v0, nodal_mass);
+    m.rigid.extra_nodes = std::move(extra_records);
+    m.rigid.nodal_bodies = std::move(nodal_records);
     // SPCs on rigid-body nodes would fight the body: LS-DYNA ignores them with a warning; here
     // they are dropped with a warning (constrain the body with *MAT_RIGID CMO/CON1/CON2).
     std::vector<NodalConstraint> kept;
@@ -346,6 +359,9 @@ void Mechanics::rigid_walls() {
         w.birth = c.birth;
         w.death = c.death;
         w.penalty_scale = c.rwksf;
+        w.rwksf = c.rwksf;
+        w.head = c.head;
+        w.l_head = c.l_head;
         const std::vector<index_t> candidates = c.nsid != 0 ? node_set(c.nsid, c.loc, kw, "NSID") : all_nodes();
         const std::vector<index_t> exempt = c.nsidex != 0 ? node_set(c.nsidex, c.loc, kw, "NSIDEX") : std::vector<index_t>{};
         contact::assign_wall_nodes(w, candidates, exempt, m.rigid.body_of_node, rwpnal);
@@ -455,6 +471,27 @@ contact::Surface Mechanics::surface(id_t id, int type, bool slave_side, const Co
     return contact::surface_from_faces(faces_of_parts(parts));
 }
 
+// What a surface was made of, for io::write_deck (called once `surface` has accepted it).
+contact::SurfaceSource Mechanics::surface_source(id_t id, int type, const ContactCard& c, const std::string& kw,
+                                                 const char* field) const {
+    contact::SurfaceSource s;
+    s.type = type;
+    if (type == 0) {
+        for (const auto& seg : raw.mech.segment_sets.at(id).segments) {
+            contact::SegmentNodes n{};
+            for (int k = 0; k < 4; ++k) n[us(k)] = m.find_node(seg[us(k)]);
+            s.segments.push_back(n);
+        }
+    } else if (type == 2) {
+        for (index_t p : part_set(id, c.loc, kw, field)) s.parts.push_back(m.parts[us(p)].id);
+    } else if (type == 3) {
+        s.parts = {id};
+    } else if (type == 4) {
+        s.nodes = node_set(id, c.loc, kw, field);
+    }
+    return s;
+}
+
 void Mechanics::contacts() {
     if (raw.mech.contacts.empty()) return;
     const ControlContactCard control =
@@ -480,8 +517,11 @@ void Mechanics::contacts() {
         const int type_a = c.type == contact::ContactType::single_surface && c.surfa == 0 ? 5 : c.surfa_type;
         try {
             f.a = surface(c.surfa, type_a, true, c, kw, "SURFA");
-            if (c.type != contact::ContactType::single_surface)
+            f.source_a = surface_source(c.surfa, type_a, c, kw, "SURFA");
+            if (c.type != contact::ContactType::single_surface) {
                 f.b = surface(c.surfb, c.surfb_type, false, c, kw, "SURFB");
+                f.source_b = surface_source(c.surfb, c.surfb_type, c, kw, "SURFB");
+            }
         } catch (const UnreadSurface&) {
             raw.report_unsupported(fmt::format("*{} on a surface without solid elements (shells, element sets)", kw), c.loc);
             continue;
@@ -495,6 +535,10 @@ void Mechanics::contacts() {
 
 void resolve_mechanics(RawDeck& raw, Model& model) {
     Mechanics mech{raw, model, {}};
+    if (!raw.mech.control_contact.empty()) {
+        const ControlContactCard& c = raw.mech.control_contact.back();
+        model.control_contact = ControlContact{true, c.slsfac, c.rwpnal, c.penopt};
+    }
     for (std::size_t p = 0; p < model.parts.size(); ++p) mech.part_index[model.parts[p].id] = static_cast<index_t>(p);
     mech.velocity_generation();
     mech.rigid_bodies();

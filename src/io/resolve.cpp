@@ -247,6 +247,8 @@ void Resolver::parts_() {
         part.averaged = p.averaged;
         part.has_contact_card = p.has_contact_card;
         part.contact = p.contact;
+        part.section_id = p.section;
+        part.material_id = p.material;
         if (const auto it = sec_index.find(p.section); it != sec_index.end()) {
             part.section = it->second;
         } else if (raw.unsupported_sections.count(p.section) == 0) {

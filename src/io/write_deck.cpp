@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "io/write_mechanics.hpp"
 #include "material/hyperelastic_common.hpp"
 
 namespace myodyn::io {
@@ -80,6 +81,7 @@ struct Writer {
     void title_and_controls();
     void nodes();
     void parts_sections_materials(std::vector<bool>& part_written);
+    id_t hourglass(const Part& p, id_t& last_hgid);
     void material(const Material& mat);
     void elements(const std::vector<bool>& part_written);
     void section(const Section& sec);
@@ -108,6 +110,11 @@ void Writer::title_and_controls() {
                     c.dt_max_curve == k_no_index ? blank_field() : int_field(curve_id(c.dt_max_curve))}));
     keyword("CONTROL_BULK_VISCOSITY");
     line(card_line({real_field(c.bulk_q1), real_field(c.bulk_q2)}));
+    if (!c.unit_length.empty() || !c.unit_time.empty() || !c.unit_mass.empty() || !c.unit_temperature.empty()) {
+        keyword("CONTROL_UNITS");
+        line(card_line({text_field(c.unit_length), text_field(c.unit_time), text_field(c.unit_mass),
+                        text_field(c.unit_temperature)}));
+    }
 }
 
 void Writer::nodes() {
@@ -183,26 +190,58 @@ void Writer::material(const Material& mat) {
     }
 }
 
+// *HOURGLASS for a part whose settings are not the defaults (IHQ 1, QM 0.1, no Q1/Q2 override);
+// returns its HGID (0: none needed). IHQ and QM are written, so *CONTROL_HOURGLASS does not enter.
+id_t Writer::hourglass(const Part& p, id_t& last_hgid) {
+    if (p.hourglass_ihq == 1 && p.hourglass_qm == 0.1 && p.bulk_q1 < 0 && p.bulk_q2 < 0) return 0;
+    keyword("HOURGLASS");
+    const bool q = p.bulk_q1 >= 0 || p.bulk_q2 >= 0;
+    if (q && (p.bulk_q1 <= 0 || p.bulk_q2 <= 0))
+        report.omitted.push_back(fmt::format("part {}: bulk-viscosity override Q1 {} Q2 {} (*HOURGLASS reads 0 as "
+                                             "the default)",
+                                             p.id, p.bulk_q1, p.bulk_q2));
+    line(card_line({int_field(++last_hgid), int_field(p.hourglass_ihq), real_field(p.hourglass_qm), blank_field(),
+                    q ? real_field(p.bulk_q1) : blank_field(), q ? real_field(p.bulk_q2) : blank_field()}));
+    return last_hgid;
+}
+
 void Writer::parts_sections_materials(std::vector<bool>& part_written) {
     part_written.assign(m.parts.size(), false);
+    id_t last_hgid = 0;
     for (std::size_t i = 0; i < m.parts.size(); ++i) {
         const Part& p = m.parts[i];
-        if (p.section == k_no_index || p.material == k_no_index) {
-            report.omitted.push_back(fmt::format("part {} and its elements: its {} is not supported", p.id,
-                                                 p.section == k_no_index ? "section" : "material"));
+        // A material without a law in myodyn is written when the Model keeps its cards.
+        const bool unsimulated =
+            p.material == k_no_index &&
+            std::any_of(m.unsimulated_materials.begin(), m.unsimulated_materials.end(),
+                        [&](const UnsimulatedMaterial& u) { return u.id == p.material_id; });
+        if (p.section == k_no_index || (p.material == k_no_index && !unsimulated)) {
+            report.omitted.push_back(fmt::format("part {} and its elements: its {} {} is not supported", p.id,
+                                                 p.section == k_no_index ? "section" : "material",
+                                                 p.section == k_no_index ? p.section_id : p.material_id));
             continue;
         }
-        const Material& mat = m.materials[static_cast<std::size_t>(p.material)];
+        const id_t mid = p.material == k_no_index ? p.material_id : m.materials[static_cast<std::size_t>(p.material)].id;
         part_written[i] = true;
-        keyword(p.has_contact_card ? "PART_CONTACT" : p.averaged ? "PART_AVERAGED" : "PART");
-        if (p.has_contact_card && p.averaged)
-            report.omitted.push_back(fmt::format("part {}: *PART_AVERAGED with a contact card (written as "
-                                                 "*PART_CONTACT)",
-                                                 p.id));
+        const id_t hgid = hourglass(p, last_hgid);
+        keyword(p.has_inertia ? "PART_INERTIA" : p.has_contact_card ? "PART_CONTACT" : p.averaged ? "PART_AVERAGED" : "PART");
+        if (static_cast<int>(p.has_inertia) + static_cast<int>(p.has_contact_card) + static_cast<int>(p.averaged) > 1)
+            report.omitted.push_back(fmt::format("part {}: more than one of *PART_INERTIA, _CONTACT, _AVERAGED (written "
+                                                 "as *{})",
+                                                 p.id, p.has_inertia ? "PART_INERTIA" : "PART_CONTACT"));
         line(p.title);
-        line(card_line({int_field(p.id), int_field(m.sections[static_cast<std::size_t>(p.section)].id),
-                        int_field(mat.id)}));
-        if (p.has_contact_card) {
+        line(card_line({int_field(p.id), int_field(m.sections[static_cast<std::size_t>(p.section)].id), int_field(mid),
+                        int_field(0), hgid == 0 ? blank_field() : int_field(hgid)}));
+        if (p.has_inertia) {
+            // Global axes (IRCS 0); the tensor is stored xx yy zz xy yz zx, the card is IXX IXY IXZ IYY IYZ IZZ.
+            const rigid::InertiaOverride& o = p.inertia;
+            line(card_line({real_field(o.com[0]), real_field(o.com[1]), real_field(o.com[2]), real_field(o.mass),
+                            int_field(0), int_field(0)}));
+            line(card_line({real_field(o.inertia[0]), real_field(o.inertia[3]), real_field(o.inertia[5]),
+                            real_field(o.inertia[1]), real_field(o.inertia[4]), real_field(o.inertia[2])}));
+            line(card_line({real_field(o.v[0]), real_field(o.v[1]), real_field(o.v[2]), real_field(o.w[0]),
+                            real_field(o.w[1]), real_field(o.w[2])}));
+        } else if (p.has_contact_card) {
             const PartContactCard& c = p.contact;
             line(card_line({real_field(c.fs), real_field(c.fd), real_field(c.dc), real_field(c.vc), real_field(c.optt),
                             real_field(c.sft), real_field(c.ssf)}));
@@ -324,7 +363,7 @@ void Writer::read_only_controls() {
         line(card_line({int_field(c.nrcyck), real_field(c.drtol), real_field(c.drfctr), real_field(c.drterm),
                         real_field(c.tssfdr), int_field(c.irelal), real_field(c.edttl), int_field(c.idrflg)}));
     }
-    for (const UnsimulatedMaterial& u : m.unsimulated_materials) {  // parts using them are omitted
+    for (const UnsimulatedMaterial& u : m.unsimulated_materials) {  // parts name them by MID
         keyword(u.keyword);
         for (std::size_t c = 0; c < u.cards.size(); ++c) {
             std::vector<OutField> f;
@@ -492,13 +531,7 @@ std::string deck_text(const Model& model, WriteReport* report) {
     w.read_only_controls();
     w.curves();
     w.conditions();
-    if (!model.rigid.empty()) w.report.omitted.push_back("rigid bodies (*PART_INERTIA, *CONSTRAINED_*)");
-    if (!model.rigid_walls.empty()) w.report.omitted.push_back("rigid walls");
-    if (!model.contact.empty()) w.report.omitted.push_back("contact interfaces");
-    for (const Part& p : model.parts)
-        if (p.hourglass_ihq != 1 || p.hourglass_qm != 0.1 || p.bulk_q1 >= 0 || p.bulk_q2 >= 0) {
-            w.report.omitted.push_back(fmt::format("hourglass settings of part {}", p.id));
-        }
+    detail::write_mechanics(model, w.report, w.s);
     w.line("*END");
     return std::move(w.s);
 }

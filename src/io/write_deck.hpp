@@ -35,12 +35,15 @@ struct WriteReport {
     std::vector<std::string> omitted;
 };
 
-// The deck text: *KEYWORD, *TITLE, controls, database requests, nodes, parts, sections,
-// materials, elements, curves and functions, constraints, initial velocities, loads, *END; also
-// the data read but not yet simulated (shells, discrete elements, their sections, element sets,
-// *PART_CONTACT / _AVERAGED, *CONTROL_SOLID / _ENERGY / _DAMPING, *DAMPING_GLOBAL).
-// Not written (listed in `report`): rigid bodies, rigid walls and contact interfaces, per-part
-// hourglass settings.
+// The deck text: *KEYWORD, *TITLE, controls, database requests, nodes, parts (with their
+// *HOURGLASS, *PART_INERTIA), sections, materials, elements, curves and functions, constraints,
+// prescribed motions, initial velocities (*INITIAL_VELOCITY_GENERATION is already in them), loads,
+// rigid-body constraints and motions, *CONTROL_CONTACT, rigid walls, contact interfaces with the
+// sets they need (io/write_mechanics.hpp), *END; also the data read but not yet simulated (shells,
+// discrete elements, their sections, element sets, *PART_CONTACT / _AVERAGED, *CONTROL_SOLID /
+// _ENERGY / _DAMPING, *DAMPING_GLOBAL, *MAT_NULL / 003 / 024 and the parts using them).
+// What the Model holds that no card can say is listed in `report` (e.g. a part whose section is
+// of a kind myodyn does not read, a body load without a curve).
 std::string deck_text(const Model& model, WriteReport* report = nullptr);
 
 // Writes deck_text to `path` (throws std::runtime_error if the file cannot be written).

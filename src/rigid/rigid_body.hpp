@@ -62,12 +62,29 @@ struct RigidBody {
     SourceLoc loc;
 };
 
+// A node slaved to a body by *CONSTRAINED_EXTRA_NODES, as the deck gave it (io::write_deck).
+struct ExtraNodeRecord {
+    id_t pid = 0;           // the part the card named (a merged part keeps its own id)
+    index_t node = k_no_index;
+    bool add_mass = true;   // its nodal mass joined the body (false: IFLAG 0 on a *PART_INERTIA body)
+};
+
+// A *CONSTRAINED_NODAL_RIGID_BODY as the deck gave it (io::write_deck).
+struct NodalRigidBodyRecord {
+    id_t pid = 0;
+    std::vector<index_t> nodes;  // the node set, ascending
+};
+
 struct RigidSystem {
     std::vector<RigidBody> bodies;
     std::vector<index_t> members;        // (n_members) node indices, body by body, ascending in a body
     std::vector<real_t> body_coords;     // (n_members x 3) member position in the principal frame, from the com
     std::vector<index_t> body_of_node;   // (n_nodes) owning body, or k_no_index
     std::vector<RigidMotion> motions;    // prescribed motions
+    // The cards the bodies were built from that the parts and materials do not hold, in the order
+    // they were applied (the mass sums depend on it): written back by io::write_deck.
+    std::vector<ExtraNodeRecord> extra_nodes;
+    std::vector<NodalRigidBodyRecord> nodal_bodies;
     bool empty() const { return bodies.empty(); }
 };
 

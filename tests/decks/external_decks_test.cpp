@@ -11,7 +11,10 @@
 #include <gtest/gtest.h>
 
 #include "io/compile.hpp"
+#include "io/deck.hpp"
+#include "io/write_deck.hpp"
 #include "support/decks.hpp"
+#include "unit/io/model_equal.hpp"
 
 namespace myodyn {
 namespace {
@@ -158,6 +161,24 @@ TEST(ExternalDecks, EveryEntryDeckHoldsWhatAnIndependentCountFinds) {
         EXPECT_EQ(m.curve_functions.size(), x.curve_functions);
         EXPECT_EQ(m.functions.size(), x.functions);
         EXPECT_EQ(m.tabulated_functions.size(), x.tabulated_functions);
+    }
+}
+
+// io::write_deck over every entry deck: the Model read from the deck, written and read again, is
+// the same Model bit for bit, and writing that one gives the same text. What the writer cannot
+// write it names in its report (each entry checked below); nothing is left out silently.
+TEST(ExternalDecks, EveryEntryDeckRoundTripsThroughTheWriter) {
+    SKIP_WITHOUT_SHARED_DECKS();
+    for (const auto& [deck, x] : entry_decks()) {
+        SCOPED_TRACE(deck.string());
+        const io::CompileResult first =
+            io::compile_deck(io::read_deck(deck.string(), io::ReadOptions{x.allow_missing_includes}));
+        io::WriteReport report;
+        const std::string text = io::deck_text(first.model, &report);
+        for (const std::string& what : report.omitted) ADD_FAILURE() << "omitted: " << what;
+        const io::CompileResult second = io::compile_deck(io::read_deck_from_string(text, "written.k"));
+        test::expect_same_model(first.model, second.model);
+        EXPECT_EQ(io::deck_text(second.model), text);
     }
 }
 

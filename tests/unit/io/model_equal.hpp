@@ -103,6 +103,89 @@ inline void expect_same_law(const MaterialLaw& a, const MaterialLaw& b, id_t mid
     }
 }
 
+// Rigid bodies as built (mass properties, frames, members, velocities) and the records they came from.
+inline void expect_same_rigid(const rigid::RigidSystem& a, const rigid::RigidSystem& b) {
+    ASSERT_EQ(a.bodies.size(), b.bodies.size());
+    for (std::size_t i = 0; i < a.bodies.size(); ++i) {
+        const rigid::RigidBody &x = a.bodies[i], &y = b.bodies[i];
+        EXPECT_EQ(x.id, y.id);
+        EXPECT_EQ(x.merged_ids, y.merged_ids);
+        EXPECT_EQ(std::tuple(x.mass, x.com0, x.moments, x.q0), std::tuple(y.mass, y.com0, y.moments, y.q0))
+            << "rigid body " << x.id;
+        EXPECT_EQ(std::tuple(x.first_member, x.n_members, x.fix_translation, x.fix_rotation, x.v0, x.w0),
+                  std::tuple(y.first_member, y.n_members, y.fix_translation, y.fix_rotation, y.v0, y.w0))
+            << "rigid body " << x.id;
+    }
+    EXPECT_EQ(a.members, b.members);
+    EXPECT_EQ(a.body_coords, b.body_coords);
+    EXPECT_EQ(a.body_of_node, b.body_of_node);
+    ASSERT_EQ(a.motions.size(), b.motions.size());
+    for (std::size_t i = 0; i < a.motions.size(); ++i) {
+        const rigid::RigidMotion &x = a.motions[i], &y = b.motions[i];
+        EXPECT_EQ(std::tuple(x.body, x.dof, x.vad, x.curve, x.scale, x.birth, x.death),
+                  std::tuple(y.body, y.dof, y.vad, y.curve, y.scale, y.birth, y.death));
+    }
+    ASSERT_EQ(a.extra_nodes.size(), b.extra_nodes.size());
+    for (std::size_t i = 0; i < a.extra_nodes.size(); ++i)
+        EXPECT_EQ(std::tuple(a.extra_nodes[i].pid, a.extra_nodes[i].node, a.extra_nodes[i].add_mass),
+                  std::tuple(b.extra_nodes[i].pid, b.extra_nodes[i].node, b.extra_nodes[i].add_mass));
+    ASSERT_EQ(a.nodal_bodies.size(), b.nodal_bodies.size());
+    for (std::size_t i = 0; i < a.nodal_bodies.size(); ++i) {
+        EXPECT_EQ(a.nodal_bodies[i].pid, b.nodal_bodies[i].pid);
+        EXPECT_EQ(a.nodal_bodies[i].nodes, b.nodal_bodies[i].nodes);
+    }
+}
+
+inline void expect_same_walls(const std::vector<contact::RigidWall>& a, const std::vector<contact::RigidWall>& b) {
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        const contact::RigidWall &x = a[i], &y = b[i];
+        EXPECT_EQ(x.id, y.id);
+        EXPECT_EQ(x.nodes, y.nodes);
+        EXPECT_EQ(x.penalty_nodes, y.penalty_nodes);
+        EXPECT_EQ(std::tuple(x.tail, x.normal, x.head, x.finite, x.l_axis, x.m_axis, x.l_head, x.len_l, x.len_m),
+                  std::tuple(y.tail, y.normal, y.head, y.finite, y.l_axis, y.m_axis, y.l_head, y.len_l, y.len_m))
+            << "wall " << x.id;
+        EXPECT_EQ(std::tuple(x.friction, x.birth, x.death, x.penalty_scale, x.behind_tolerance, x.rwksf),
+                  std::tuple(y.friction, y.birth, y.death, y.penalty_scale, y.behind_tolerance, y.rwksf))
+            << "wall " << x.id;
+    }
+}
+
+inline void expect_same_surface(const contact::Surface& a, const contact::Surface& b) {
+    EXPECT_EQ(a.segments, b.segments);
+    EXPECT_EQ(a.segment_k0, b.segment_k0);
+    EXPECT_EQ(a.segment_depth, b.segment_depth);
+    EXPECT_EQ(a.segment_solid, b.segment_solid);
+    EXPECT_EQ(a.nodes, b.nodes);
+    EXPECT_EQ(a.node_k0, b.node_k0);
+}
+
+inline void expect_same_contact(const contact::ContactSystem& a, const contact::ContactSystem& b) {
+    ASSERT_EQ(a.interfaces.size(), b.interfaces.size());
+    for (std::size_t i = 0; i < a.interfaces.size(); ++i) {
+        const contact::ContactInterface &x = a.interfaces[i], &y = b.interfaces[i];
+        SCOPED_TRACE("contact " + std::to_string(x.id));
+        EXPECT_EQ(std::tuple(x.id, x.title, x.type, x.automatic), std::tuple(y.id, y.title, y.type, y.automatic));
+        expect_same_surface(x.a, y.a);
+        expect_same_surface(x.b, y.b);
+        for (auto [u, v] : {std::pair{&x.source_a, &y.source_a}, {&x.source_b, &y.source_b}})
+            EXPECT_EQ(std::tuple(u->type, u->parts, u->nodes, u->segments), std::tuple(v->type, v->parts, v->nodes, v->segments));
+        const contact::ContactParameters &p = x.p, &q = y.p;
+        EXPECT_EQ(std::tuple(p.friction.fs, p.friction.fd, p.friction.dc, p.friction.vc, p.friction.fsf, p.vdc, p.birth,
+                             p.death),
+                  std::tuple(q.friction.fs, q.friction.fd, q.friction.dc, q.friction.vc, q.friction.fsf, q.vdc, q.birth,
+                             q.death));
+        EXPECT_EQ(std::tuple(p.sfs, p.sfm, p.sst, p.mst, p.soft, p.sofscl, p.penmax, p.penopt, p.slsfac, p.search_margin),
+                  std::tuple(q.sfs, q.sfm, q.sst, q.mst, q.soft, q.sofscl, q.penmax, q.penopt, q.slsfac, q.search_margin));
+    }
+    ASSERT_EQ(a.passes.size(), b.passes.size());
+    for (std::size_t i = 0; i < a.passes.size(); ++i)
+        EXPECT_EQ(std::tuple(a.passes[i].iface, a.passes[i].reversed), std::tuple(b.passes[i].iface, b.passes[i].reversed));
+    EXPECT_EQ(a.nodes, b.nodes);
+    EXPECT_EQ(a.local_of_node, b.local_of_node);
+}
+
 inline void expect_same_model(const Model& a, const Model& b) {
     EXPECT_EQ(a.title, b.title);
     ASSERT_EQ(a.node_ids, b.node_ids);
@@ -116,6 +199,17 @@ inline void expect_same_model(const Model& a, const Model& b) {
         EXPECT_EQ(a.parts[i].material, b.parts[i].material);
         EXPECT_EQ(a.parts[i].averaged, b.parts[i].averaged);
         EXPECT_EQ(a.parts[i].has_contact_card, b.parts[i].has_contact_card);
+        EXPECT_EQ(a.parts[i].section_id, b.parts[i].section_id);
+        EXPECT_EQ(a.parts[i].material_id, b.parts[i].material_id);
+        EXPECT_EQ(a.parts[i].hourglass_ihq, b.parts[i].hourglass_ihq);
+        EXPECT_EQ(a.parts[i].hourglass_qm, b.parts[i].hourglass_qm);
+        EXPECT_EQ(a.parts[i].bulk_q1, b.parts[i].bulk_q1);
+        EXPECT_EQ(a.parts[i].bulk_q2, b.parts[i].bulk_q2);
+        EXPECT_EQ(a.parts[i].has_inertia, b.parts[i].has_inertia);
+        const rigid::InertiaOverride &ia = a.parts[i].inertia, &ib = b.parts[i].inertia;
+        EXPECT_EQ(std::tuple(ia.mass, ia.com, ia.inertia, ia.has_velocity, ia.v, ia.w),
+                  std::tuple(ib.mass, ib.com, ib.inertia, ib.has_velocity, ib.v, ib.w))
+            << "part " << a.parts[i].id;
         const PartContactCard &x = a.parts[i].contact, &y = b.parts[i].contact;
         for (auto [u, v] : {std::pair{x.fs, y.fs}, {x.fd, y.fd}, {x.dc, y.dc}, {x.vc, y.vc}, {x.optt, y.optt},
                             {x.sft, y.sft}, {x.ssf, y.ssf}})
@@ -196,6 +290,12 @@ inline void expect_same_model(const Model& a, const Model& b) {
     EXPECT_EQ(c.dt_max_curve, d.dt_max_curve);
     EXPECT_EQ(c.bulk_q1, d.bulk_q1);
     EXPECT_EQ(c.bulk_q2, d.bulk_q2);
+    EXPECT_EQ(std::tuple(c.unit_length, c.unit_time, c.unit_mass, c.unit_temperature),
+              std::tuple(d.unit_length, d.unit_time, d.unit_mass, d.unit_temperature));
+    EXPECT_EQ(std::tuple(a.control_contact.given, a.control_contact.slsfac, a.control_contact.rwpnal,
+                         a.control_contact.penopt),
+              std::tuple(b.control_contact.given, b.control_contact.slsfac, b.control_contact.rwpnal,
+                         b.control_contact.penopt));
     const OutputRequests &o = a.output, &p = b.output;
     EXPECT_EQ(o.glstat_dt, p.glstat_dt);
     EXPECT_EQ(o.nodout_dt, p.nodout_dt);
@@ -282,6 +382,15 @@ inline void expect_same_model(const Model& a, const Model& b) {
         EXPECT_EQ(a.tabulated_functions[i].table.x, b.tabulated_functions[i].table.x);
         EXPECT_EQ(a.tabulated_functions[i].table.y, b.tabulated_functions[i].table.y);
     }
+    ASSERT_EQ(a.unsimulated_materials.size(), b.unsimulated_materials.size());
+    for (std::size_t i = 0; i < a.unsimulated_materials.size(); ++i) {
+        EXPECT_EQ(a.unsimulated_materials[i].id, b.unsimulated_materials[i].id);
+        EXPECT_EQ(a.unsimulated_materials[i].keyword, b.unsimulated_materials[i].keyword);
+        EXPECT_EQ(a.unsimulated_materials[i].cards, b.unsimulated_materials[i].cards);
+    }
+    expect_same_rigid(a.rigid, b.rigid);
+    expect_same_walls(a.rigid_walls, b.rigid_walls);
+    expect_same_contact(a.contact, b.contact);
 }
 
 }  // namespace myodyn::test

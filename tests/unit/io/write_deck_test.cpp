@@ -224,6 +224,160 @@ TEST(WriteDeck, KeywordsReadButNotYetSimulatedRoundTrip) {
     EXPECT_EQ(deck_text(second.model), test::read_file(dir + "/out.k"));
 }
 
+// Rigid bodies, walls and contact: parts of *MAT_RIGID (CMO constraints) and *PART_INERTIA (in a
+// local frame, IRCS 1, with a velocity), a chain of merges, extra nodes by node and by set with
+// both IFLAGs, a nodal rigid body, a prescribed rigid motion on a merged part, velocity
+// generation with a spin, *CONTROL_CONTACT with RWPNAL, an infinite wall on every node and a
+// finite one on a set less an exempt set, and contacts on a part against a part set, a node set
+// against a segment set (a quad and a triangle) and a single surface on everything (SOFT 1,
+// PENMAX, thicknesses); a part with *HOURGLASS and a *MAT_NULL part with its elements.
+std::string mechanics_deck() {
+    const test::TetBox two{2, 1, 1, 2, 1, 1}, one{1, 1, 1, 1, 1, 1};
+    std::string d = "*KEYWORD\n*CONTROL_UNITS\nmm,ms,kg\n*CONTROL_TERMINATION\n1.0\n";
+    d += test::tet_box_cards_at(two, 1, 0, 0, {0, 0, 0});        // rigid, nodes 1-12
+    d += test::tet_box_cards_at(two, 2, 100, 100, {0, 0, 5});    // elastic, nodes 101-112
+    d += test::tet_box_cards_at(one, 3, 200, 200, {20, 0, 0});   // *PART_INERTIA
+    d += test::tet_box_cards_at(one, 4, 300, 300, {0, 10, 0});   // merged into 1
+    d += test::tet_box_cards_at(one, 5, 400, 400, {0, 20, 0});   // merged into 4
+    d += test::tet_box_cards_at(one, 6, 500, 500, {40, 0, 0});   // *MAT_NULL
+    d += R"(*PART
+rigid lead
+1,1,1
+*PART
+soft block
+2,1,2,0,5
+*HOURGLASS
+5,4,0.05,0,1.2,0.07
+*PART_INERTIA
+given inertia
+3,1,3
+20.5,0.5,0.5,2.0e-3,1,0
+1.0,0.1,0.0,2.0,-0.2,3.0
+0.5,0,-0.25,0,0.01,0
+1,1,0,-1,1,0
+*PART
+merged
+4,1,4
+*PART
+merged in a chain
+5,1,4
+*PART
+null skin
+6,1,6
+*SECTION_SOLID
+1,10
+*MAT_RIGID
+1,7.85e-6,210.0,0.3
+1,4,2
+*MAT_ELASTIC
+2,1.0e-6,1.0e-3,0.3
+*MAT_RIGID
+3,7.85e-6,210.0,0.3
+*MAT_RIGID
+4,2.0e-6,100.0,0.25
+*MAT_NULL
+6,1.0e-6,0,0,0,0,1.0e-3,0.3
+*CONSTRAINED_RIGID_BODIES
+4,5
+1,4
+*SET_NODE_LIST
+7
+101,102
+*CONSTRAINED_NODAL_RIGID_BODY
+50,0,7
+*CONSTRAINED_EXTRA_NODES_NODE
+1,103,0
+3,106,0
+*SET_NODE_LIST
+8
+104,105
+*CONSTRAINED_EXTRA_NODES_SET
+3,8,1
+*DEFINE_CURVE
+7
+0,0
+1,0.25
+*BOUNDARY_PRESCRIBED_MOTION_RIGID
+5,7,0,7,0.5,0,0.9,0.1
+*INITIAL_VELOCITY_GENERATION
+2,2,0.05,0.1,0,-0.3
+1.0,0.5,5.5,0,0,1
+*INITIAL_VELOCITY_GENERATION
+1,2,0,0,0,-1.0
+*CONTROL_CONTACT
+0.2,1.5,0,0,2
+*RIGIDWALL_PLANAR
+0,0,0,0,0,0,0
+0,0,-1,0,0,1,0.3
+*SET_NODE_LIST
+9
+101,102,103,104,105,106,107,108
+*SET_NODE_LIST
+11
+103
+*RIGIDWALL_PLANAR_FINITE_ID
+         9finite wall
+9,11,0,0,0.01,0.8,2.0
+-1,-1,3,-1,-1,4,0
+1,-1,3,4,4
+*SET_PART_LIST
+20
+1,3
+*CONTACT_AUTOMATIC_SURFACE_TO_SURFACE_ID
+         3block on rigids
+2,20,3,2
+0.3,0.2,1.5,0,10,0,0.001,0.95
+1,2,0,0,1,1,0.9,1
+*SET_NODE_LIST
+10
+201,202
+*SET_SEGMENT
+30
+1,2,5,4
+2,3,6
+*CONTACT_NODES_TO_SURFACE
+10,30,4,0
+0,0,0,0,0
+0,0,0,0.1
+*CONTACT_AUTOMATIC_SINGLE_SURFACE
+0,0,5
+0.1
+1.0,1.0,0.05,0.05,2.0,1,1,1
+1,0.2
+0.4
+*END
+)";
+    return d;
+}
+
+TEST(WriteDeck, RigidBodiesWallsAndContactRoundTrip) {
+    const CompileResult first = compile_deck(read_deck_from_string(mechanics_deck(), "in.k"));
+    const Model& m = first.model;
+    // What the deck built: five bodies less two merged, the nodal one; two walls; three contacts.
+    ASSERT_EQ(m.rigid.bodies.size(), 3u);
+    EXPECT_EQ(m.rigid.bodies[0].merged_ids, (std::vector<id_t>{4, 5}));
+    EXPECT_EQ(m.rigid.nodal_bodies.size(), 1u);
+    EXPECT_EQ(m.rigid.extra_nodes.size(), 4u);
+    EXPECT_EQ(m.rigid.motions.size(), 1u);
+    ASSERT_EQ(m.rigid_walls.size(), 2u);
+    EXPECT_EQ(m.rigid_walls[1].id, 9);
+    EXPECT_FALSE(m.rigid_walls[1].penalty_nodes.empty());  // node 103 is exempt, 101/102/104/105 rigid
+    ASSERT_EQ(m.contact.interfaces.size(), 3u);
+    EXPECT_EQ(m.parts[5].material, k_no_index);
+    EXPECT_TRUE(m.parts[2].has_inertia);
+    EXPECT_EQ(m.parts[1].hourglass_ihq, 4);
+    WriteReport report;
+    const std::string text = deck_text(m, &report);
+    EXPECT_TRUE(report.omitted.empty()) << report.omitted[0];
+    const CompileResult second = compile_deck(read_deck_from_string(text, "out.k"));
+    test::expect_same_model(m, second.model);
+    EXPECT_EQ(deck_text(second.model), text);
+    // The re-read deck reports what the first did (the *MAT_NULL part), nothing more.
+    ASSERT_EQ(second.unsupported.size(), first.unsupported.size()) << text;
+    for (std::size_t i = 0; i < first.unsupported.size(); ++i)
+        EXPECT_EQ(second.unsupported[i].what, first.unsupported[i].what);
+}
+
 TEST(WriteDeck, CardsAreFixedWidthUnlessAValueDoesNotFit) {
     EXPECT_EQ(card_line({int_field(12), real_field(0.5), real_field(-2)}), "        12       0.5        -2");
     // 1/3 needs 18 characters: the card switches to free format rather than lose digits.
