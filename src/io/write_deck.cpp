@@ -323,8 +323,27 @@ void Writer::read_only_elements(const std::vector<bool>& part_written) {
                         real_field(de.offset[e], 16)}));
     }
     if (dropped) report.omitted.push_back("shells or discrete elements of parts that are not written");
-    auto sets = [&](const char* name, const std::vector<ElementSet>& list) {
+    // A set is written when all its members are (the reader refuses a set with a missing member
+    // unless includes are missing, as when the Model was read with --allow-missing-includes).
+    std::vector<id_t> written_shells, written_solids;
+    for (std::size_t e = 0; e < sh.ids.size(); ++e)
+        if (part_written[static_cast<std::size_t>(sh.part[e])]) written_shells.push_back(sh.ids[e]);
+    for (const ElementBlock& b : m.blocks)
+        if (b.type != ElementType::truss && part_written[static_cast<std::size_t>(b.part)])
+            written_solids.insert(written_solids.end(), b.element_ids.begin(), b.element_ids.end());
+    std::sort(written_shells.begin(), written_shells.end());
+    std::sort(written_solids.begin(), written_solids.end());
+    auto sets = [&](const char* name, const std::vector<ElementSet>& list, const std::vector<id_t>& written) {
         for (const ElementSet& set : list) {
+            const auto missing = std::find_if(set.elements.begin(), set.elements.end(), [&](id_t e) {
+                return !std::binary_search(written.begin(), written.end(), e);
+            });
+            if (missing != set.elements.end()) {
+                report.omitted.push_back(fmt::format("*{} {}: its element {} is not in the deck (not read, or "
+                                                     "of a part that is not written)",
+                                                     name, set.id, *missing));
+                continue;
+            }
             keyword(name);
             line(card_line({int_field(set.id)}));
             for (std::size_t i = 0; i < set.elements.size(); i += 8) {
@@ -335,13 +354,8 @@ void Writer::read_only_elements(const std::vector<bool>& part_written) {
             }
         }
     };
-    const bool all_parts = std::all_of(part_written.begin(), part_written.end(), [](bool b) { return b; });
-    if (all_parts) {
-        sets("SET_SHELL_LIST", m.shell_sets);
-        sets("SET_SOLID", m.solid_sets);
-    } else if (!m.shell_sets.empty() || !m.solid_sets.empty()) {
-        report.omitted.push_back("element sets (some parts are not written: their members could be missing)");
-    }
+    sets("SET_SHELL_LIST", m.shell_sets, written_shells);
+    sets("SET_SOLID", m.solid_sets, written_solids);
 }
 
 void Writer::read_only_controls() {

@@ -165,21 +165,68 @@ TEST(ExternalDecks, EveryEntryDeckHoldsWhatAnIndependentCountFinds) {
 }
 
 // io::write_deck over every entry deck: the Model read from the deck, written and read again, is
-// the same Model bit for bit, and writing that one gives the same text. What the writer cannot
-// write it names in its report (each entry checked below); nothing is left out silently.
+// the same Model bit for bit, and writing that one gives the same text. The one thing the writer
+// cannot write is a part whose material or section is of a keyword myodyn does not read (VIVA+:
+// *MAT_FABRIC, *MAT_SPRING_NONLINEAR_ELASTIC, *SECTION_BEAM ELFORM 1 ...; the Model has no cards
+// for them): each such part is named in the report, and the Model read back is the first one
+// without them (the VIVA+ fragments have no elements, so no element refers to them).
 TEST(ExternalDecks, EveryEntryDeckRoundTripsThroughTheWriter) {
     SKIP_WITHOUT_SHARED_DECKS();
+    std::size_t with_rigid = 0, with_walls = 0, with_contact = 0, with_unsimulated = 0;
     for (const auto& [deck, x] : entry_decks()) {
         SCOPED_TRACE(deck.string());
         const io::CompileResult first =
             io::compile_deck(io::read_deck(deck.string(), io::ReadOptions{x.allow_missing_includes}));
         io::WriteReport report;
         const std::string text = io::deck_text(first.model, &report);
-        for (const std::string& what : report.omitted) ADD_FAILURE() << "omitted: " << what;
+        with_rigid += first.model.rigid.empty() ? 0 : 1;
+        with_walls += first.model.rigid_walls.empty() ? 0 : 1;
+        with_contact += first.model.contact.empty() ? 0 : 1;
+        with_unsimulated += first.model.unsimulated_materials.empty() ? 0 : 1;
+        Model expected = first.model;
+        std::vector<Part> kept;
+        std::size_t n_unread = 0;
+        for (const Part& p : expected.parts) {
+            const bool unsimulated = std::any_of(
+                expected.unsimulated_materials.begin(), expected.unsimulated_materials.end(),
+                [&](const UnsimulatedMaterial& u) { return u.id == p.material_id; });
+            if (p.section != k_no_index && (p.material != k_no_index || unsimulated)) {
+                kept.push_back(p);
+                continue;
+            }
+            const std::string named = fmt::format("part {} and its elements: its ", p.id);
+            EXPECT_TRUE(n_unread < report.omitted.size() && report.omitted[n_unread].rfind(named, 0) == 0)
+                << "part " << p.id << " is not named first in the report";
+            ++n_unread;
+        }
+        // And element sets naming elements that were not read (a missing include).
+        std::vector<ElementSet> kept_sets;
+        for (const ElementSet& set : expected.shell_sets) {
+            if (!x.allow_missing_includes) {
+                kept_sets.push_back(set);
+                continue;
+            }
+            const std::string named = fmt::format("*SET_SHELL_LIST {}: its element ", set.id);
+            EXPECT_TRUE(n_unread < report.omitted.size() && report.omitted[n_unread].rfind(named, 0) == 0)
+                << "set " << set.id << " is not named in the report";
+            ++n_unread;
+        }
+        EXPECT_EQ(report.omitted.size(), n_unread) << (report.omitted.empty() ? "" : report.omitted.back());
+        if (n_unread > 0) {
+            ASSERT_EQ(expected.n_elements() + expected.shells.size() + expected.discretes.size(), 0);
+            expected.parts = kept;
+            expected.shell_sets = kept_sets;
+        }
         const io::CompileResult second = io::compile_deck(io::read_deck_from_string(text, "written.k"));
-        test::expect_same_model(first.model, second.model);
+        test::expect_same_model(expected, second.model);
         EXPECT_EQ(io::deck_text(second.model), text);
     }
+    // The decks exercise what the writer gained: rigid bodies (the ball), rigid walls (the car's
+    // ground, all three car decks), contact (ball on plate) and plastic / null materials.
+    EXPECT_GE(with_rigid, 1u);
+    EXPECT_GE(with_walls, 3u);
+    EXPECT_GE(with_contact, 1u);
+    EXPECT_GE(with_unsimulated, 3u);
 }
 
 TEST(ExternalDecks, Mat156CaseReadsParametersIncludesCurvesAndFunctions) {
