@@ -367,6 +367,7 @@ struct CurveFunction {
     std::string source;
     Program program;       // one argument: TIME
     real_t sfa = 1, sfo = 1, offa = 0, offo = 0;
+    int sidr = 0, dattyp = 0;  // as read (only SIDR 0/2, DATTYP 0 are simulated; see Curve)
     SourceLoc loc;
 };
 

@@ -125,6 +125,18 @@ void read_define_function_tabulated(RawDeck& raw, const Deck& deck, const Keywor
     raw.tabulated_functions.push_back(std::move(t));
 }
 
+int read_dattyp(const Fields& f, std::size_t i) {
+    const id_t v = f.integer(i, 0);
+    if (v < -100 || v > 100) f.fail(i, fmt::format("data type must be an integer in -100..100, got {}", v));
+    return static_cast<int>(v);
+}
+
+std::string dattyp_refusal(const char* keyword, int dattyp) {
+    return fmt::format("*{} DATTYP {} (a data type other than 0 changes how LS-DYNA reads the points and "
+                       "offsets; not documented in the keyword reference myodyn follows)",
+                       keyword, dattyp);
+}
+
 void read_define_curve_function(RawDeck& raw, const Deck& deck, const KeywordBlock& kw, bool titled) {
     const std::size_t d = titled ? 1 : 0;
     if (kw.cards.size() < d + 2)
@@ -139,7 +151,11 @@ void read_define_curve_function(RawDeck& raw, const Deck& deck, const KeywordBlo
     if (c.sfo == 0) c.sfo = 1.0;
     c.offa = f.real(4, 0.0);
     c.offo = f.real(5, 0.0);
-    if (f.integer(1, 0) == 1) raw.report_unsupported("*DEFINE_CURVE_FUNCTION SIDR 1 (dynamic relaxation)", f.loc());
+    c.sidr = static_cast<int>(f.integer(1, 0));
+    if (c.sidr < 0 || c.sidr > 2) f.fail(1, fmt::format("SIDR must be 0, 1 or 2, got {}", c.sidr));
+    if (c.sidr == 1) raw.report_unsupported("*DEFINE_CURVE_FUNCTION SIDR 1 (dynamic relaxation)", f.loc());
+    c.dattyp = read_dattyp(f, 6);
+    if (c.dattyp != 0) raw.report_unsupported(dattyp_refusal("DEFINE_CURVE_FUNCTION", c.dattyp), f.loc());
     c.source = join_cards(kw, d + 1);
     c.loc = f.loc();
     ExpressionScope scope = function_scope(deck, kw.file);

@@ -292,8 +292,11 @@ void read_define_curve(const Context& c) {
     auto f = c.fields(d, {"LCID", "SIDR", "SFA", "SFO", "OFFA", "OFFO", "DATTYP"});
     Curve curve;
     curve.id = f.required_id(0, IdKind::curve);
-    if (f.integer(1, 0) == 1) c.raw.report_unsupported("*DEFINE_CURVE SIDR 1 (dynamic relaxation)", f.loc());
-    if (f.integer(6, 0) != 0) c.raw.report_unsupported("*DEFINE_CURVE DATTYP != 0", f.loc());
+    curve.sidr = static_cast<int>(f.integer(1, 0));
+    if (curve.sidr < 0 || curve.sidr > 2) f.fail(1, fmt::format("SIDR must be 0, 1 or 2, got {}", curve.sidr));
+    if (curve.sidr == 1) c.raw.report_unsupported("*DEFINE_CURVE SIDR 1 (dynamic relaxation)", f.loc());
+    curve.dattyp = read_dattyp(f, 6);
+    if (curve.dattyp != 0) c.raw.report_unsupported(dattyp_refusal("DEFINE_CURVE", curve.dattyp), f.loc());
     real_t sfa = f.real(2, 1.0), sfo = f.real(3, 1.0);
     if (sfa == 0) sfa = 1.0;
     if (sfo == 0) sfo = 1.0;

@@ -12,6 +12,7 @@
 #include "io/compile.hpp"
 #include "io/solid_keywords.hpp"
 #include "io/contact_keywords.hpp"
+#include "io/fields.hpp"
 
 namespace myodyn::io::detail {
 
@@ -194,6 +195,15 @@ struct RawDeck {
 // Rigid bodies, rigid walls and contact interfaces of the Model (io/mechanics_resolve.cpp); runs
 // after nodes, parts, elements and initial velocities are resolved.
 void resolve_mechanics(RawDeck& raw, Model& model);
+
+// *DEFINE_CURVE(_FUNCTION) DATTYP (field i of card 1): an integer in LS-DYNA's range of data
+// types (-100..100, else an input error naming the field). Only 0 is simulated.
+int read_dattyp(const Fields& f, std::size_t i);
+// The unsupported-list entry for a curve with DATTYP != 0: a data type other than 0 changes how
+// LS-DYNA reads the points or applies the offsets (non-time abscissae, fabric strain measures...),
+// and no DATTYP value is documented in the reference myodyn follows
+// (../shared/reference/lsdyna-keywords.md 5.5), so such a curve is not run as a plain curve.
+std::string dattyp_refusal(const char* keyword, int dattyp);
 
 // *DEFINE_FUNCTION, *DEFINE_FUNCTION_TABULATED, *DEFINE_CURVE_FUNCTION (io/functions.cpp).
 void read_define_function(RawDeck& raw, const Deck& deck, const KeywordBlock& kw);

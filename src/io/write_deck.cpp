@@ -418,13 +418,18 @@ void Writer::elements(const std::vector<bool>& part_written) {
 void Writer::curves() {
     for (const Curve& c : m.curves) {
         keyword("DEFINE_CURVE");
-        line(card_line({int_field(c.id)}));
+        // The points are written scaled and offset: SFA SFO 1, OFFA OFFO 0.
+        if (c.sidr != 0 || c.dattyp != 0)
+            line(card_line({int_field(c.id), int_field(c.sidr), real_field(1), real_field(1), real_field(0),
+                            real_field(0), int_field(c.dattyp)}));
+        else
+            line(card_line({int_field(c.id)}));
         for (std::size_t i = 0; i < c.x.size(); ++i) line(card_line({real_field(c.x[i], 20), real_field(c.y[i], 20)}));
     }
     for (const CurveFunction& c : m.curve_functions) {
         keyword("DEFINE_CURVE_FUNCTION");
-        line(card_line({int_field(c.id), int_field(0), real_field(c.sfa), real_field(c.sfo), real_field(c.offa),
-                        real_field(c.offo)}));
+        line(card_line({int_field(c.id), int_field(c.sidr), real_field(c.sfa), real_field(c.sfo), real_field(c.offa),
+                        real_field(c.offo), c.dattyp == 0 ? blank_field() : int_field(c.dattyp)}));
         line(c.source);
     }
     for (const Function& f : m.functions) {

@@ -34,6 +34,52 @@ TEST(Keywords, CurveTitleCardIsSkipped) {
     EXPECT_EQ(r.model.curves[0].y, (std::vector<real_t>{3.0, 6.0}));  // SFO 3
 }
 
+// DATTYP other than 0: refused by value with the reason, the curve kept as read (points, SIDR,
+// DATTYP) so that a written deck says the same; *DEFINE_CURVE_FUNCTION likewise. DATTYP 0 and
+// SIDR 2 (both phases) run as plain curves.
+TEST(Keywords, CurveDataTypesOtherThanZeroAreRefusedByValueAndKept) {
+    const CompileResult r = compile(
+        "*DEFINE_CURVE\n1,0,0,0,0,0,-2\n0,0\n0.1,5\n*DEFINE_CURVE\n2,2,0,0,0,0,0\n0,1\n1,1\n"
+        "*DEFINE_CURVE\n3,0,0,0,0,0,6\n0,1\n1,1\n*DEFINE_CURVE_FUNCTION\n4,0,0,0,0,0,1\nmin(1, TIME)\n");
+    const Unsupported* fabric = find(r, "*DEFINE_CURVE DATTYP -2 (a data type other than 0 changes how LS-DYNA reads "
+                                        "the points and offsets; not documented in the keyword reference myodyn "
+                                        "follows)");
+    ASSERT_NE(fabric, nullptr) << (r.unsupported.empty() ? "" : r.unsupported[0].what);
+    EXPECT_EQ(fabric->first.line, 2);
+    const Unsupported* six = find(r, "*DEFINE_CURVE DATTYP 6 (a data type other than 0 changes how LS-DYNA reads the "
+                                     "points and offsets; not documented in the keyword reference myodyn follows)");
+    ASSERT_NE(six, nullptr);
+    EXPECT_EQ(six->first.line, 10);
+    bool function_refused = false;
+    for (const auto& u : r.unsupported) function_refused |= u.what.rfind("*DEFINE_CURVE_FUNCTION DATTYP 1 (", 0) == 0;
+    EXPECT_TRUE(function_refused);
+    EXPECT_EQ(r.unsupported.size(), 3u);  // curve 2 (DATTYP 0, SIDR 2) is a plain curve
+    ASSERT_EQ(r.model.curves.size(), 3u);
+    EXPECT_EQ(r.model.curves[0].dattyp, -2);
+    EXPECT_EQ(r.model.curves[0].y, (std::vector<real_t>{0.0, 5.0}));
+    EXPECT_EQ(r.model.curves[1].sidr, 2);
+    EXPECT_EQ(r.model.curves[1].dattyp, 0);
+    EXPECT_EQ(r.model.curve_functions.at(0).dattyp, 1);
+}
+
+TEST(Keywords, CurveDataTypeAndSidrOutOfRangeNameTheField) {
+    const auto message = [](const std::string& deck) {
+        try {
+            compile(deck);
+        } catch (const InputError& e) {
+            return std::string(e.what());
+        }
+        return std::string("no error");
+    };
+    EXPECT_EQ(message("*DEFINE_CURVE\n1,0,0,0,0,0,101\n0,0\n"),
+              "kw.k:2: *DEFINE_CURVE: field DATTYP: data type must be an integer in -100..100, got 101");
+    EXPECT_NE(message("*DEFINE_CURVE\n1,0,0,0,0,0,1.5\n0,0\n").find("kw.k:2: *DEFINE_CURVE: field DATTYP: "),
+              std::string::npos);
+    EXPECT_EQ(message("*DEFINE_CURVE\n1,3\n0,0\n"), "kw.k:2: *DEFINE_CURVE: field SIDR: SIDR must be 0, 1 or 2, got 3");
+    EXPECT_EQ(message("*DEFINE_CURVE_FUNCTION\n1,0,0,0,0,0,-101\nTIME\n"),
+              "kw.k:2: *DEFINE_CURVE_FUNCTION: field DATTYP: data type must be an integer in -100..100, got -101");
+}
+
 TEST(Keywords, UnknownKeywordsAreCountedWithTheirFirstLocation) {
     const CompileResult r = compile("*KEYWORD\n*CONTROL_ACCURACY\n\n*MAT_S15\n1,2,3,4,5,6,7,8,9\n*CONTROL_ACCURACY\n1\n");
     const Unsupported* d = find(r, "*CONTROL_ACCURACY");

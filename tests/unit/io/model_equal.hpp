@@ -261,6 +261,8 @@ inline void expect_same_model(const Model& a, const Model& b) {
         EXPECT_EQ(a.curves[i].id, b.curves[i].id);
         EXPECT_EQ(a.curves[i].x, b.curves[i].x);
         EXPECT_EQ(a.curves[i].y, b.curves[i].y);
+        EXPECT_EQ(a.curves[i].sidr, b.curves[i].sidr);
+        EXPECT_EQ(a.curves[i].dattyp, b.curves[i].dattyp);
     }
     ASSERT_EQ(a.constraints.size(), b.constraints.size());
     for (std::size_t i = 0; i < a.constraints.size(); ++i) {
@@ -322,6 +324,8 @@ inline void expect_same_model(const Model& a, const Model& b) {
         EXPECT_EQ(a.curve_functions[i].sfo, b.curve_functions[i].sfo);
         EXPECT_EQ(a.curve_functions[i].offa, b.curve_functions[i].offa);
         EXPECT_EQ(a.curve_functions[i].offo, b.curve_functions[i].offo);
+        EXPECT_EQ(a.curve_functions[i].sidr, b.curve_functions[i].sidr);
+        EXPECT_EQ(a.curve_functions[i].dattyp, b.curve_functions[i].dattyp);
     }
     // Read, not yet simulated.
     EXPECT_EQ(a.shells.ids, b.shells.ids);

@@ -230,7 +230,8 @@ TEST(WriteDeck, KeywordsReadButNotYetSimulatedRoundTrip) {
 // generation with a spin, *CONTROL_CONTACT with RWPNAL, an infinite wall on every node and a
 // finite one on a set less an exempt set, and contacts on a part against a part set, a node set
 // against a segment set (a quad and a triangle) and a single surface on everything (SOFT 1,
-// PENMAX, thicknesses); a part with *HOURGLASS and a *MAT_NULL part with its elements.
+// PENMAX, thicknesses); a part with *HOURGLASS and a *MAT_NULL part with its elements; curves
+// with SIDR 1 and DATTYP != 0 (refused, written back as read).
 std::string mechanics_deck() {
     const test::TetBox two{2, 1, 1, 2, 1, 1}, one{1, 1, 1, 1, 1, 1};
     std::string d = "*KEYWORD\n*CONTROL_UNITS\nmm,ms,kg\n*CONTROL_TERMINATION\n1.0\n";
@@ -297,6 +298,13 @@ null skin
 7
 0,0
 1,0.25
+*DEFINE_CURVE
+12,1,2.0,1,0.5,0,1
+0,0
+1,3
+*DEFINE_CURVE_FUNCTION
+13,1,0,0,0,0,-2
+2*TIME
 *BOUNDARY_PRESCRIBED_MOTION_RIGID
 5,7,0,7,0.5,0,0.9,0.1
 *INITIAL_VELOCITY_GENERATION
@@ -372,7 +380,7 @@ TEST(WriteDeck, RigidBodiesWallsAndContactRoundTrip) {
     const CompileResult second = compile_deck(read_deck_from_string(text, "out.k"));
     test::expect_same_model(m, second.model);
     EXPECT_EQ(deck_text(second.model), text);
-    // The re-read deck reports what the first did (the *MAT_NULL part), nothing more.
+    // The re-read deck reports what the first did (the *MAT_NULL part, SIDR 1, DATTYP), nothing more.
     ASSERT_EQ(second.unsupported.size(), first.unsupported.size()) << text;
     for (std::size_t i = 0; i < first.unsupported.size(); ++i)
         EXPECT_EQ(second.unsupported[i].what, first.unsupported[i].what);
