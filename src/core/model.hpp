@@ -300,6 +300,7 @@ enum class OpCode : std::uint8_t {
     store,          // slots[a] = pop()
     store_int,      // slots[a] = trunc(pop()) (an int local)
     add, sub, mul, div, pow, neg,
+    div_int,        // C division of two ints: trunc(a / b) (a and b hold integral values)
     less, less_equal, greater, greater_equal, equal, not_equal,
     logical_and, logical_or, logical_not,
     call_math,      // a = MathFunction, b = argument count

@@ -183,7 +183,8 @@ public:
     }
 
     Program function_program(std::string& name) {
-        expect_type("a function definition starts with its return type, e.g. 'float f(float x)'");
+        c_types_ = true;
+        returns_int_ = to_upper(expect_type("a function definition starts with its return type, e.g. 'float f(float x)'")) == "INT";
         name = expect_name("function name");
         expect_op("(");
         if (!accept_op(")")) {
@@ -195,6 +196,12 @@ public:
             expect_op(")");
         }
         p_.n_args = p_.n_slots();
+        // An int argument holds the truncated value of what it is passed (C's conversion at the call).
+        for (int a = 0; a < p_.n_args; ++a)
+            if (is_int_[static_cast<std::size_t>(a)]) {
+                emit(OpCode::load, a, 0, +1);
+                store(a);
+            }
         expect_op("{");
         while (!accept_op("}")) {
             if (peek().kind == Tok::end) fail(peek(), "missing '}' at the end of the function body");
@@ -289,7 +296,8 @@ private:
         if (t.kind == Tok::name && is_type_name(to_upper(t.text))) return declaration();
         if (accept_word("IF")) return if_statement();
         if (accept_word("RETURN")) {
-            expression();
+            const bool is_int = expression();
+            if (returns_int_ && !is_int) emit(OpCode::call_math, static_cast<std::int32_t>(MathFunction::trunc), 1, 0);
             emit(OpCode::ret, 0, 0, -1);
             expect_op(";");
             return;
@@ -321,11 +329,11 @@ private:
         if (slot < 0) fail(target, fmt::format("'{}' is not declared", target.text));
         const std::string op = next().text;
         if (op != "=") emit(OpCode::load, slot, 0, +1);
-        expression();
+        const bool is_int = expression();
         if (op == "+=") emit(OpCode::add, 0, 0, -1);
         if (op == "-=") emit(OpCode::sub, 0, 0, -1);
         if (op == "*=") emit(OpCode::mul, 0, 0, -1);
-        if (op == "/=") emit(OpCode::div, 0, 0, -1);
+        if (op == "/=") divide(is_int_[static_cast<std::size_t>(slot)] && is_int);
         store(slot);
         expect_op(";");
     }
@@ -347,24 +355,31 @@ private:
         }
     }
 
-    // ---- expressions, lowest precedence first
-    void expression() { logical_or(); }
-    void logical_or() {
-        logical_and();
+    // ---- expressions, lowest precedence first. Each returns whether its value has C type int
+    // (functions only; *PARAMETER_EXPRESSION and *DEFINE_CURVE_FUNCTION are all float): integer
+    // literals, int variables, comparisons and logical operators are int, and + - * / of two ints
+    // is int, / truncating toward zero as in C. Calls and powers are float.
+    bool expression() { return logical_or(); }
+    bool logical_or() {
+        bool is_int = logical_and();
         while (accept_op("||")) {
             logical_and();
             emit(OpCode::logical_or, 0, 0, -1);
+            is_int = c_types_;
         }
+        return is_int;
     }
-    void logical_and() {
-        equality();
+    bool logical_and() {
+        bool is_int = equality();
         while (accept_op("&&")) {
             equality();
             emit(OpCode::logical_and, 0, 0, -1);
+            is_int = c_types_;
         }
+        return is_int;
     }
-    void equality() {
-        comparison();
+    bool equality() {
+        bool is_int = comparison();
         for (;;) {
             if (accept_op("==")) {
                 comparison();
@@ -373,12 +388,13 @@ private:
                 comparison();
                 emit(OpCode::not_equal, 0, 0, -1);
             } else {
-                return;
+                return is_int;
             }
+            is_int = c_types_;
         }
     }
-    void comparison() {
-        additive();
+    bool comparison() {
+        bool is_int = additive();
         static const std::pair<const char*, OpCode> ops[] = {{"<=", OpCode::less_equal},
                                                              {">=", OpCode::greater_equal},
                                                              {"<", OpCode::less},
@@ -390,80 +406,102 @@ private:
                     additive();
                     emit(op, 0, 0, -1);
                     more = true;
+                    is_int = c_types_;
                     break;
                 }
         }
+        return is_int;
     }
-    void additive() {
-        multiplicative();
+    bool additive() {
+        bool is_int = multiplicative();
         for (;;) {
             if (accept_op("+")) {
-                multiplicative();
+                is_int = multiplicative() && is_int;
                 emit(OpCode::add, 0, 0, -1);
             } else if (accept_op("-")) {
-                multiplicative();
+                is_int = multiplicative() && is_int;
                 emit(OpCode::sub, 0, 0, -1);
             } else {
-                return;
+                return is_int;
             }
         }
     }
-    void multiplicative() {
-        unary();
+    void divide(bool both_int) { emit(both_int ? OpCode::div_int : OpCode::div, 0, 0, -1); }
+    bool multiplicative() {
+        bool is_int = unary();
         for (;;) {
             if (accept_op("*")) {
-                unary();
+                is_int = unary() && is_int;
                 emit(OpCode::mul, 0, 0, -1);
             } else if (accept_op("/")) {
-                unary();
-                emit(OpCode::div, 0, 0, -1);
+                is_int = unary() && is_int;
+                divide(is_int);
             } else {
-                return;
+                return is_int;
             }
         }
     }
-    void unary() {
+    bool unary() {
         if (accept_op("-")) {
-            unary();
+            const bool is_int = unary();
             emit(OpCode::neg, 0, 0, 0);
-        } else if (accept_op("+")) {
-            unary();
-        } else if (accept_op("!")) {
+            return is_int;
+        }
+        if (accept_op("+")) return unary();
+        if (accept_op("!")) {
             unary();
             emit(OpCode::logical_not, 0, 0, 0);
-        } else {
-            power();
+            return c_types_;
         }
+        return power();
     }
-    void power() {
-        primary();
+    bool power() {
+        const bool is_int = primary();
         if (accept_op("**") || accept_op("^")) {
             unary();  // right-associative; the exponent may carry a sign: 2**-1
             emit(OpCode::pow, 0, 0, -1);
+            return false;
         }
+        return is_int;
     }
-    void primary() {
+    bool primary() {
         const Token t = next();
-        if (t.kind == Tok::number) return push_constant(t.value);
+        if (t.kind == Tok::number) {
+            push_constant(t.value);
+            // An integer literal: digits only (1.0, 1e3, 1.d0 are floats).
+            return c_types_ && std::all_of(t.text.begin(), t.text.end(), [](char c) { return is_digit(c); });
+        }
         if (t.kind == Tok::op && t.text == "(") {
-            expression();
+            const bool is_int = expression();
             expect_op(")");
-            return;
+            return is_int;
         }
         if (t.kind != Tok::name) fail(t, t.kind == Tok::end ? "expression ends too early" : "expected a value");
-        if (is_op("(")) return call(t);
-        name_value(t);
+        if (is_op("(")) {
+            call(t);
+            return false;
+        }
+        return name_value(t);
     }
-    void name_value(const Token& t) {
+    // Whether the value is an int (an int variable); parameters and curves are float.
+    bool name_value(const Token& t) {
         const bool ampersand = t.text[0] == '&';
         const std::string name = ampersand ? t.text.substr(1) : t.text;
         if (!ampersand)
-            if (const int slot = slot_of(name); slot >= 0) return emit(OpCode::load, slot, 0, +1);
+            if (const int slot = slot_of(name); slot >= 0) {
+                emit(OpCode::load, slot, 0, +1);
+                return c_types_ && is_int_[static_cast<std::size_t>(slot)];
+            }
         if (scope_.constant)
-            if (const auto v = scope_.constant(name)) return push_constant(*v);
+            if (const auto v = scope_.constant(name)) {
+                push_constant(*v);
+                return false;
+            }
         if (ampersand) fail(t, fmt::format("parameter '{}' is not defined", name));
-        if (scope_.curve_references && is_curve_reference(to_upper(name)))
-            return emit(OpCode::call_external, external(name, 0), 0, +1);
+        if (scope_.curve_references && is_curve_reference(to_upper(name))) {
+            emit(OpCode::call_external, external(name, 0), 0, +1);
+            return false;
+        }
         fail(t, fmt::format("unknown name '{}'", name));
     }
     void call(const Token& t) {
@@ -495,6 +533,8 @@ private:
     Program p_;
     std::vector<bool> is_int_;  // per slot
     int depth_ = 0;
+    bool c_types_ = false;      // a *DEFINE_FUNCTION: C's int and float types (see expression())
+    bool returns_int_ = false;  // its return type is int: the returned value is truncated
 };
 
 real_t apply_math(MathFunction f, const real_t* a, int n) {
@@ -552,6 +592,7 @@ real_t run_program(const Program& p, real_t* slots, real_t* stack, ExternalCalls
             case OpCode::sub: --sp; stack[sp - 1] -= stack[sp]; break;
             case OpCode::mul: --sp; stack[sp - 1] *= stack[sp]; break;
             case OpCode::div: --sp; stack[sp - 1] /= stack[sp]; break;
+            case OpCode::div_int: --sp; stack[sp - 1] = std::trunc(stack[sp - 1] / stack[sp]); break;
             case OpCode::pow: --sp; stack[sp - 1] = std::pow(stack[sp - 1], stack[sp]); break;
             case OpCode::neg: stack[sp - 1] = -stack[sp - 1]; break;
             case OpCode::less: --sp; stack[sp - 1] = b2r(stack[sp - 1] < stack[sp]); break;

@@ -13,7 +13,10 @@
 // Declarations (float, int, double), assignments (= += -= *= /=), if / else, return, nested
 // blocks, calls to math functions and to external functions (other *DEFINE_FUNCTIONs, tabulated
 // functions, curves). Locals without an initialiser keep their value between calls (they start
-// at 0); an int variable truncates what is stored in it; arithmetic is in double precision.
+// at 0); arithmetic is in double precision with C's int type on top: an int variable, argument or
+// return value truncates what is stored in it, and an int divided by an int truncates toward zero
+// (7/2 = 3, -7/2 = -3, 7/2.0 = 3.5; integer literals are int, as in C). A division of ints by zero
+// gives what the float division gives truncated (inf, nan): C leaves it undefined.
 #pragma once
 
 #include <functional>

@@ -160,6 +160,51 @@ TEST(Function, IntVariablesTruncate) {
     EXPECT_DOUBLE_EQ(f({-7}), -3.0);
 }
 
+// C's int type: int / int truncates toward zero (C99 6.5.5), also for literals and compound /=;
+// a float on either side, a float literal or a call makes the division a float one.
+TEST(Function, IntDividedByIntTruncatesTowardZeroAsInC) {
+    Call f = function(R"(float q(int a, int b, float x)
+{
+  float r;
+  r = a / b;
+  return r;
+})");
+    EXPECT_EQ(f({7, 2, 0}), 3.0);
+    EXPECT_EQ(f({-7, 2, 0}), -3.0);  // toward zero, not floor
+    EXPECT_EQ(f({7, -2, 0}), -3.0);
+    EXPECT_EQ(f({1, 3, 0}), 0.0);
+    EXPECT_EQ(f({6, 3, 0}), 2.0);
+    // Literals: 7/2 is 3, 7/2.0, 7.0/2 and 7/2e0 are 3.5; 1/2*x is 0 (C reads it as (1/2)*x).
+    EXPECT_EQ(function("float g(float x) { return 7/2; }")({0}), 3.0);
+    EXPECT_EQ(function("float g(float x) { return 7/2.0 + 7.0/2 + 7/2e0; }")({0}), 10.5);
+    EXPECT_EQ(function("float g(float x) { return 1/2*x; }")({4}), 0.0);
+    EXPECT_EQ(function("float g(float x) { return x/2; }")({7}), 3.5);  // float / int
+    // int variables on both sides, through + - * and unary minus; a parenthesised int stays int.
+    EXPECT_EQ(function("float g(int a, int b) { return (a + 1) * 2 / -b; }")({4, 3}), -3.0);
+    // A call (even sqrt of an int) and a power are float.
+    EXPECT_EQ(function("float g(int a) { return sqrt(a) / 2; }")({16}), 2.0);
+    EXPECT_EQ(function("float g(int a) { return abs(a) / 2; }")({-7}), 3.5);
+    EXPECT_EQ(function("float g(int a) { return a**1 / 2; }")({7}), 3.5);
+    // Comparisons are int: (a > 0) / 2 is 0.
+    EXPECT_EQ(function("float g(int a) { return (a > 0) / 2 + 1; }")({5}), 1.0);
+    // Compound assignment: int /= int truncates, float /= int does not.
+    EXPECT_EQ(function("float g(int a) { int n = a; n /= 2; return n; }")({-9}), -4.0);
+    EXPECT_EQ(function("float g(int a) { float y = a; y /= 2; return y; }")({-9}), -4.5);
+    // *PARAMETER_EXPRESSION and *DEFINE_CURVE_FUNCTION expressions stay float: 7/2 is 3.5.
+    EXPECT_EQ(eval("7/2"), 3.5);
+    EXPECT_EQ(eval("(1 < 2)/2"), 0.5);
+}
+
+TEST(Function, IntArgumentsAndReturnValuesAreTruncated) {
+    // An int parameter holds the truncated value passed in (C converts at the call); an int
+    // function returns its value truncated; an int local truncates on store.
+    Call f = function("int g(int a, float x) { return a + x; }");
+    EXPECT_EQ(f({2.7, 0.9}), 2.0);  // a = 2; 2 + 0.9 = 2.9 returned as int 2
+    EXPECT_EQ(f({-2.7, 0.0}), -2.0);
+    EXPECT_EQ(function("float g(int a) { return a / 2; }")({5.9}), 2.0);  // a = 5, 5/2 = 2
+    EXPECT_EQ(function("int g(float x) { return x; }")({-3.99}), -3.0);
+}
+
 TEST(Function, LocalsKeepTheirValueBetweenCalls) {
     Call counter = function("float count(float step) { float n; n = n + step; return n; }");
     EXPECT_DOUBLE_EQ(counter({1}), 1.0);
