@@ -118,10 +118,17 @@ void read_contact_optional(const Deck& deck, const KeywordBlock& kw, std::size_t
         if (out.penmax < 0) b.fail(0, "must not be negative");
         if (b.real(6, 0) != 0 || b.real(7, 0) != 0) out.ignored.push_back("SLDTHK/SLDSTF");
     }
-    // Card C: IGAP IGNORE DPRFAC DTSTIF - - FLANGL CID_RCF; card D: Q2TRI DTPCHK SFNBR FNLSCL DNLSCL
-    // TCSO TIEDID SHLEDG. Set (nonzero) fields that would change the results are listed as not
-    // modelled (the run refuses); the others (implicit convergence, SOFT = 2 and shell-edge
-    // options, output frames, tied and checking options) are notes.
+    // Card C: IGAP IGNORE DPRFAC DTSTIF EDGEK - FLANGL CID_RCF; card D: Q2TRI DTPCHK SFNBR FNLSCL
+    // DNLSCL TCSO TIEDID SHLEDG; card E: SHAREC CPARM8 IPBACK SRNDE FRICSF ICOR FTORQ REGION; card
+    // F: PSTIFF IGNROFF - FSTOL 2DBINR SSFTYP SWTPR TETFAC; card G: - SHLOFF (lsdyna-keywords.md
+    // 6.1). Set (nonzero) fields that would change the results of a solid-face penalty contact are
+    // listed as not modelled (the run refuses): IGNORE, DPRFAC, DTSTIF, FNLSCL, DNLSCL, TCSO, and
+    // FRICSF (frictional stiffness), ICOR (VDC as a coefficient of restitution), REGION (contact
+    // limited to a region), PSTIFF (another penalty-stiffness method), TETFAC (tetrahedron
+    // stiffness factor). The others are notes: they act only on what myodyn's contact does not
+    // have (implicit convergence IGAP, SOFT = 2 options EDGEK SHAREC SSFTYP, shells SRNDE SHLEDG
+    // IGNROFF SHLOFF, beams and spot welds CPARM8 FTORQ SWTPR, tied contact IPBACK TIEDID FSTOL, 2D
+    // 2DBINR) or only on output and checking (FLANGL CID_RCF Q2TRI DTPCHK SFNBR).
     struct Opt {
         const char* name;
         bool changes_results;
@@ -137,12 +144,21 @@ void read_contact_optional(const Deck& deck, const KeywordBlock& kw, std::size_t
         }
     };
     static const Opt card_c[8] = {{"IGAP", false},   {"IGNORE", true}, {"DPRFAC", true}, {"DTSTIF", true},
-                                  {nullptr, false},  {nullptr, false}, {"FLANGL", false}, {"CID_RCF", false}};
+                                  {"EDGEK", false},  {nullptr, false}, {"FLANGL", false}, {"CID_RCF", false}};
     static const Opt card_d[8] = {{"Q2TRI", false},  {"DTPCHK", false}, {"SFNBR", false}, {"FNLSCL", true},
                                   {"DNLSCL", true},  {"TCSO", true},    {"TIEDID", false}, {"SHLEDG", false}};
-    card_fields(first + 2, "C", {"IGAP", "IGNORE", "DPRFAC", "DTSTIF", "-", "-", "FLANGL", "CID_RCF"}, card_c);
+    static const Opt card_e[8] = {{"SHAREC", false}, {"CPARM8", false}, {"IPBACK", false}, {"SRNDE", false},
+                                  {"FRICSF", true},  {"ICOR", true},    {"FTORQ", false},  {"REGION", true}};
+    static const Opt card_f[8] = {{"PSTIFF", true}, {"IGNROFF", false}, {nullptr, false},  {"FSTOL", false},
+                                  {"2DBINR", false}, {"SSFTYP", false},  {"SWTPR", false},  {"TETFAC", true}};
+    static const Opt card_g[8] = {{nullptr, false}, {"SHLOFF", false}, {nullptr, false}, {nullptr, false},
+                                  {nullptr, false}, {nullptr, false},  {nullptr, false}, {nullptr, false}};
+    card_fields(first + 2, "C", {"IGAP", "IGNORE", "DPRFAC", "DTSTIF", "EDGEK", "-", "FLANGL", "CID_RCF"}, card_c);
     card_fields(first + 3, "D", {"Q2TRI", "DTPCHK", "SFNBR", "FNLSCL", "DNLSCL", "TCSO", "TIEDID", "SHLEDG"}, card_d);
-    if (first + 4 < kw.cards.size()) out.ignored.push_back("optional cards E and beyond");
+    card_fields(first + 4, "E", {"SHAREC", "CPARM8", "IPBACK", "SRNDE", "FRICSF", "ICOR", "FTORQ", "REGION"}, card_e);
+    card_fields(first + 5, "F", {"PSTIFF", "IGNROFF", "-", "FSTOL", "2DBINR", "SSFTYP", "SWTPR", "TETFAC"}, card_f);
+    card_fields(first + 6, "G", {"-", "SHLOFF", "-", "-", "-", "-", "-", "-"}, card_g);
+    if (first + 7 < kw.cards.size()) out.ignored.push_back("cards after optional card G");
 }
 
 // _MPP: MPP card 1 (IGNORE BCKT LCBCKT NS2TRK INITITR PARMAX - CPARM8), then MPP card 2 (CHKSEG

@@ -165,6 +165,42 @@ TEST(ContactKeywords, OptionalCardsCAndDAreRead) {
               std::string::npos);
 }
 
+// Optional cards E, F and G (lsdyna-keywords.md 6.1) are read like C and D: FRICSF, ICOR, REGION,
+// PSTIFF and TETFAC change a solid-face penalty contact and are listed as not modelled; the
+// SOFT = 2, shell, beam, tied and 2D options are notes; blank or zero fields are neither; a card
+// after G is listed; a bad number names its field.
+TEST(ContactKeywords, OptionalCardsEFAndGAreRead) {
+    const std::string head =
+        "*CONTACT_AUTOMATIC_SINGLE_SURFACE\n"
+        "         5                   3\n"
+        "       0.2       0.2\n"
+        "        1.        1.\n"
+        "         0       0.1\n"   // A
+        "        0.\n"             // B
+        "         0         0        0.        0.       0.5\n"  // C: EDGEK
+        "\n";                       // D: blank
+    const Deck d = deck(head +
+                        "1,0,1,1,0.5,1,1,701\n"  // E
+                        "1,1,,0.,0,1,1,0.5\n"    // F
+                        ",1\n");                 // G
+    const ContactCard c = read_contact(d, first(d, "CONTACT_AUTOMATIC_SINGLE_SURFACE"));
+    EXPECT_EQ(c.ignored, (std::vector<std::string>{"optional card E FRICSF", "optional card E ICOR",
+                                                   "optional card E REGION", "optional card F PSTIFF",
+                                                   "optional card F TETFAC"}));
+    EXPECT_EQ(c.notes, (std::vector<std::string>{
+                           "optional card C EDGEK", "optional card E SHAREC", "optional card E IPBACK",
+                           "optional card E SRNDE", "optional card E FTORQ", "optional card F IGNROFF",
+                           "optional card F SSFTYP", "optional card F SWTPR", "optional card G SHLOFF"}));
+    // Cards E-G all zero or blank: nothing listed from them; a card after G: listed.
+    const Deck zeros = deck(head + "0,0,0,0,0,0,0,0\n0,0,0,0,0,0,0,0\n0,0\n1\n");
+    const ContactCard z = read_contact(zeros, first(zeros, "CONTACT_AUTOMATIC_SINGLE_SURFACE"));
+    EXPECT_EQ(z.ignored, (std::vector<std::string>{"cards after optional card G"}));
+    EXPECT_EQ(z.notes, (std::vector<std::string>{"optional card C EDGEK"}));  // from card C
+    const Deck bad = deck(head + "0,0,0,0,x\n");
+    EXPECT_NE(error_of([&] { read_contact(bad, first(bad, "CONTACT_AUTOMATIC_SINGLE_SURFACE")); }).find("FRICSF"),
+              std::string::npos);
+}
+
 // A blank line is a card of defaults (LS-DYNA reads it so), also when it is the block's last line.
 TEST(ContactKeywords, TrailingBlankMandatoryCardTakesTheDefaults) {
     const Deck d = deck("*CONTACT_NODES_TO_SURFACE\n5,6,4,3\n0.3\n\n*CONTROL_CONTACT\n0.05\n");
