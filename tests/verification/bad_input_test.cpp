@@ -143,6 +143,13 @@ std::vector<Case> cases() {
          "NRCYCK", "must not be negative"},
         {"damping_global_unknown_curve", with("*DAMPING_GLOBAL\n      4711       0.1\n"), "      4711",
          "*DAMPING_GLOBAL", "LCID", "curve 4711 does not exist"},
+        {"curve_data_type_out_of_range", with("*DEFINE_CURVE\n      4711         0       1.0       1.0       0.0       0.0       200\n0,0\n"),
+         "      4711         0", "*DEFINE_CURVE", "DATTYP", "data type must be an integer in -100..100, got 200"},
+        {"curve_sidr_out_of_range", with("*DEFINE_CURVE\n      4711         5\n0,0\n"), "      4711         5",
+         "*DEFINE_CURVE", "SIDR", "SIDR must be 0, 1 or 2, got 5"},
+        {"contact_card_e_bad_number",
+         with("*CONTACT_AUTOMATIC_SINGLE_SURFACE\n0,0,5\n0.1\n1.0\n0\n0\n0\n0\n0,0,0,0,0.5x\n"), "0,0,0,0,0.5x",
+         "*CONTACT_AUTOMATIC_SINGLE_SURFACE", "FRICSF", "'0.5x' is not a number"},
     };
 }
 

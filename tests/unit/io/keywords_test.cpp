@@ -80,6 +80,20 @@ TEST(Keywords, CurveDataTypeAndSidrOutOfRangeNameTheField) {
               "kw.k:2: *DEFINE_CURVE_FUNCTION: field DATTYP: data type must be an integer in -100..100, got -101");
 }
 
+// '&name' is substituted in data fields only (lsdyna-keywords.md 1.6: "use in any data field");
+// titles and headings (*TITLE, *PART headings, _TITLE cards, _ID headings) are text, kept as
+// written: an '&' there is no reference, even to a defined parameter, and no error when undefined.
+TEST(Keywords, TitlesAndHeadingsKeepAnAmpersandAsText) {
+    const CompileResult r = compile("*PARAMETER\nR     tend       2.0\n*TITLE\nrun to &tend\n" + test::TetBox{}.mesh_cards(1) +
+                                    "*PART\n&tend part & co\n1,1,1\n*SECTION_SOLID_TITLE\n&undefined\n1,10\n"
+                                    "*MAT_ELASTIC\n1,1e-9,1.0,0.3\n*DEFINE_CURVE_TITLE\n&tend\n5\n0,&tend\n"
+                                    "*CONTROL_TERMINATION\n&tend\n");
+    EXPECT_EQ(r.model.title, "run to &tend");
+    EXPECT_EQ(r.model.parts.at(0).title, "&tend part & co");
+    EXPECT_EQ(r.model.curves.at(0).y.at(0), 2.0);  // the data field is substituted
+    EXPECT_EQ(r.model.control.end_time, 2.0);
+}
+
 TEST(Keywords, UnknownKeywordsAreCountedWithTheirFirstLocation) {
     const CompileResult r = compile("*KEYWORD\n*CONTROL_ACCURACY\n\n*MAT_S15\n1,2,3,4,5,6,7,8,9\n*CONTROL_ACCURACY\n1\n");
     const Unsupported* d = find(r, "*CONTROL_ACCURACY");
