@@ -7,6 +7,7 @@
 #include "io/write_mechanics.hpp"
 
 #include <algorithm>
+#include <array>
 
 #include <fmt/format.h>
 
@@ -15,6 +16,7 @@ namespace myodyn::io::detail {
 namespace {
 
 std::size_t us(index_t i) { return static_cast<std::size_t>(i); }
+using Vec3 = std::array<real_t, 3>;
 
 struct MechanicsWriter {
     const Model& m;
@@ -47,6 +49,7 @@ struct MechanicsWriter {
     void rigid_bodies();
     void control_contact();
     void rigid_walls();
+    std::pair<Vec3, Vec3> wall_points(const contact::RigidWall& w);
     void contacts();
     std::pair<id_t, int> surface(const contact::SurfaceSource& src, id_t iface);
 };
@@ -96,6 +99,29 @@ void MechanicsWriter::control_contact() {
     line(card_line({real_field(c.slsfac), real_field(c.rwpnal), int_field(0), int_field(0), int_field(c.penopt)}));
 }
 
+// The head points to write: the wall's own (as read) when they give back its normal and edge
+// axes exactly, else tail + normal and tail + l (a wall made in code); reported if neither does.
+std::pair<Vec3, Vec3> MechanicsWriter::wall_points(const contact::RigidWall& w) {
+    const auto same_frame = [&](const Vec3& head, const Vec3& l_head) {
+        contact::RigidWall r = contact::make_planar_wall(w.id, w.tail, head, w.friction, 1.0);
+        if (r.normal != w.normal) return false;
+        if (!w.finite) return true;
+        contact::make_finite(r, l_head, w.len_l, w.len_m);
+        return r.l_axis == w.l_axis && r.m_axis == w.m_axis;
+    };
+    if (same_frame(w.head, w.l_head)) return {w.head, w.l_head};
+    Vec3 head{}, l_head{};
+    for (std::size_t j = 0; j < 3; ++j) {
+        head[j] = w.tail[j] + w.normal[j];
+        l_head[j] = w.tail[j] + w.l_axis[j];
+    }
+    if (!same_frame(head, l_head))
+        report.omitted.push_back(fmt::format("rigid wall {}: its normal / edge axes exactly (the points written give "
+                                             "them to round-off)",
+                                             w.id));
+    return {head, l_head};
+}
+
 void MechanicsWriter::rigid_walls() {
     const real_t rwpnal = m.control_contact.rwpnal;
     index_t rigid_nodes = 0;
@@ -115,15 +141,16 @@ void MechanicsWriter::rigid_walls() {
             std::sort(nodes.begin(), nodes.end());
             nsid = node_set(nodes);
         }
+        const auto [head, l_head] = wall_points(w);
         keyword(w.finite ? "RIGIDWALL_PLANAR_FINITE_ID" : "RIGIDWALL_PLANAR_ID");
         line(card_line({int_field(w.id)}));
         line(card_line({int_field(nsid), int_field(0), int_field(0), real_field(0), real_field(w.birth),
                         real_field(w.death), real_field(w.rwksf)}));
-        line(card_line({real_field(w.tail[0]), real_field(w.tail[1]), real_field(w.tail[2]), real_field(w.head[0]),
-                        real_field(w.head[1]), real_field(w.head[2]), real_field(w.friction)}));
+        line(card_line({real_field(w.tail[0]), real_field(w.tail[1]), real_field(w.tail[2]), real_field(head[0]),
+                        real_field(head[1]), real_field(head[2]), real_field(w.friction)}));
         if (w.finite)
-            line(card_line({real_field(w.l_head[0]), real_field(w.l_head[1]), real_field(w.l_head[2]),
-                            real_field(w.len_l), real_field(w.len_m)}));
+            line(card_line({real_field(l_head[0]), real_field(l_head[1]), real_field(l_head[2]), real_field(w.len_l),
+                            real_field(w.len_m)}));
     }
 }
 

@@ -386,6 +386,29 @@ TEST(WriteDeck, RigidBodiesWallsAndContactRoundTrip) {
         EXPECT_EQ(second.unsupported[i].what, first.unsupported[i].what);
 }
 
+// A wall made in code has no head points: it is written with tail + normal (and tail + l), which
+// give its frame back exactly here; a contact surface without its source is named in the report.
+TEST(WriteDeck, WallsAndSurfacesMadeInCodeAreWrittenOrNamed) {
+    Model m = compile_deck(read_deck_from_string(mechanics_deck(), "in.k")).model;
+    for (contact::RigidWall& w : m.rigid_walls) w.head = w.l_head = {};
+    WriteReport report;
+    const std::string text = deck_text(m, &report);
+    EXPECT_TRUE(report.omitted.empty()) << report.omitted[0];
+    const Model back = compile_deck(read_deck_from_string(text, "out.k")).model;
+    ASSERT_EQ(back.rigid_walls.size(), m.rigid_walls.size());
+    for (std::size_t i = 0; i < m.rigid_walls.size(); ++i) {
+        EXPECT_EQ(back.rigid_walls[i].normal, m.rigid_walls[i].normal);
+        EXPECT_EQ(back.rigid_walls[i].l_axis, m.rigid_walls[i].l_axis);
+        EXPECT_EQ(back.rigid_walls[i].m_axis, m.rigid_walls[i].m_axis);
+        EXPECT_EQ(back.rigid_walls[i].nodes, m.rigid_walls[i].nodes);
+    }
+    m.contact.interfaces[0].source_b = contact::SurfaceSource{};
+    WriteReport named;
+    deck_text(m, &named);
+    ASSERT_EQ(named.omitted.size(), 1u);
+    EXPECT_EQ(named.omitted[0], "contact 3: a surface of type 3 without its definition");
+}
+
 TEST(WriteDeck, CardsAreFixedWidthUnlessAValueDoesNotFit) {
     EXPECT_EQ(card_line({int_field(12), real_field(0.5), real_field(-2)}), "        12       0.5        -2");
     // 1/3 needs 18 characters: the card switches to free format rather than lose digits.
