@@ -195,7 +195,8 @@ void MechanicsWriter::contacts() {
             report.omitted.push_back(fmt::format("contact {}: the commas of its heading '{}'", f.id, f.title));
             title.erase(std::remove(title.begin(), title.end(), ','), title.end());
         }
-        line(fmt::format("{:>10}{}", f.id, title));
+        const std::string cid = fmt::format("{}", f.id);
+        line(cid.size() <= 10 ? fmt::format("{:>10}{}", cid, title) : fmt::format("{},{}", cid, title));
         const contact::ContactParameters& p = f.p;
         line(card_line({int_field(surfa), int_field(b.first), int_field(typea), int_field(b.second)}));
         line(card_line({real_field(p.friction.fs), real_field(p.friction.fd), real_field(p.friction.dc),

@@ -1,0 +1,42 @@
+*KEYWORD
+$ Contact optional cards A-G, curve data types, C int division in a function (issue 3).
+*NODE
+1,0,0,0
+2,1,0,0
+3,0,1,0
+4,0,0,1
+*ELEMENT_SOLID
+1,1,1,2,3,4,4,4,4,4
+*PART
+block
+1,1,1,0,5
+*HOURGLASS
+5,4,0.05,0,1.2,0.07
+*SECTION_SOLID
+1,10
+*MAT_RIGID
+1,7.85e-6,210.0,0.3
+1,4,2
+*CONTACT_AUTOMATIC_SINGLE_SURFACE_ID
+        11skin
+0,0,5
+0.1
+1.0,1.0,0.05,0.05,2.0,1,1,1
+1,0.2
+0.4
+0,1,0,0,0.5
+0,0,0,0,0,0,0,0
+1,0,1,1,0.5,1,1,701
+1,1,,0.,0,1,1,0.5
+,1
+*DEFINE_CURVE
+12,1,2.0,1,0.5,0,-2
+0,0
+1,3
+*DEFINE_CURVE_FUNCTION
+13,0,0,0,0,0,6
+half(7)
+*DEFINE_FUNCTION
+14,half
+int half(int n) { int h = n / 2; float r = 1/2*n + 7/2.0; h /= 2; return h + r; }
+*END
