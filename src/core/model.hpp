@@ -283,6 +283,16 @@ struct UnsimulatedMaterial {
     SourceLoc loc;
 };
 
+// A *MAT_ or *SECTION_ keyword block myodyn does not read (an unknown keyword, or one whose
+// options it refuses), kept as text so that io::write_deck can write the parts that use it; the
+// compile step reports it as unsupported each time it is read.
+struct UnreadKeyword {
+    std::string keyword;             // the keyword line without '*', format suffix included ("SECTION_BEAM +")
+    std::vector<std::string> cards;  // its card lines as read, the ID field holding the resolved id
+    id_t id = 0;
+    SourceLoc loc;
+};
+
 // *DAMPING_GLOBAL: mass-weighted nodal damping.
 struct GlobalDamping {
     index_t curve = k_no_index;          // LCID (damping vs time); k_no_index: constant VALDMP
@@ -417,6 +427,7 @@ struct Model {
     ControlDamping control_damping;
     std::vector<GlobalDamping> global_damping;
     std::vector<UnsimulatedMaterial> unsimulated_materials;
+    std::vector<UnreadKeyword> unread_materials, unread_sections;  // not read at all (see UnreadKeyword)
 
     index_t n_nodes() const { return static_cast<index_t>(node_ids.size()); }
     index_t n_elements() const;

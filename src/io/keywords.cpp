@@ -152,6 +152,7 @@ void read_section_solid(const Context& c) {
     if (s.elform != 10 && s.elform != 1 && s.elform != 2 && s.elform != 13) {
         c.raw.unsupported_sections[s.id] = fmt::format("*SECTION_SOLID ELFORM {}", s.elform);
         c.raw.report_unsupported(c.raw.unsupported_sections[s.id], f.loc());
+        keep_unread_block(c.raw, c.deck, c.kw, d, s.id, false);
         return;
     }
     c.raw.sections.push_back(s);
@@ -165,6 +166,7 @@ void read_section_beam(const Context& c) {
     if (s.elform != 3) {
         c.raw.unsupported_sections[s.id] = fmt::format("*SECTION_BEAM ELFORM {}", s.elform);
         c.raw.report_unsupported(c.raw.unsupported_sections[s.id], f.loc());
+        keep_unread_block(c.raw, c.deck, c.kw, d, s.id, false);
         return;
     }
     c.require_cards(d + 2, "A RAMPT STRESS (truss)");
@@ -651,10 +653,33 @@ void note_unsupported_id(RawDeck& raw, const Deck& deck, const KeywordBlock& kw)
     }
     const auto id = parse_integer(v);
     if (!id) return;
-    (is_mat ? raw.unsupported_materials : raw.unsupported_sections)[offset_id(deck, kw, *id, is_mat ? IdKind::material : IdKind::other)] = "*" + kw.name;
+    const id_t resolved = offset_id(deck, kw, *id, is_mat ? IdKind::material : IdKind::other);
+    (is_mat ? raw.unsupported_materials : raw.unsupported_sections)[resolved] = "*" + kw.name;
+    keep_unread_block(raw, deck, kw, d, resolved, is_mat);
 }
 
 }  // namespace
+
+void keep_unread_block(RawDeck& raw, const Deck& deck, const KeywordBlock& kw, std::size_t id_card, id_t id,
+                       bool is_material) {
+    auto& list = is_material ? raw.unread_materials : raw.unread_sections;
+    for (const UnreadKeyword& k : list)
+        if (k.id == id && k.loc.line == kw.line && k.loc.file == deck.loc(kw).file) return;  // refused twice
+    UnreadKeyword u;
+    u.keyword = kw.name + (kw.format == FieldFormat::long_format ? " +" : kw.format == FieldFormat::i10 ? " %" : "");
+    u.id = id;
+    u.loc = deck.loc(kw);
+    for (const Card& c : kw.cards) u.cards.push_back(c.text);
+    if (id_card < u.cards.size()) {
+        std::string& t = u.cards[id_card];
+        const std::size_t comma = t.find(',');
+        const std::size_t w = static_cast<std::size_t>(field_width(10, kw.format));
+        const std::string text = fmt::format("{}", id);
+        if (comma != std::string::npos) t = text + t.substr(comma);
+        else t = fmt::format("{:>{}}", text, w) + (t.size() > w ? t.substr(w) : std::string());
+    }
+    list.push_back(std::move(u));
+}
 
 // Keywords whose handlers convert every dimensioned field with the *INCLUDE_TRANSFORM unit factors
 // (Fields::quantity / position / direction). Any other keyword in a unit-converted include is

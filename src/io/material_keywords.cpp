@@ -29,6 +29,8 @@ bool reject(RawDeck& raw, const Deck& deck, const KeywordBlock& kw, const Card& 
     if (message.find("not supported") != std::string::npos) {
         raw.report_unsupported(fmt::format("*{} {} ({})", kw.name, field, message), deck.loc(card));
         raw.unsupported_materials[mid] = "*" + kw.name;
+        const bool titled = kw.name.size() > 6 && kw.name.compare(kw.name.size() - 6, 6, "_TITLE") == 0;
+        keep_unread_block(raw, deck, kw, titled ? 1 : 0, mid, true);
         return true;
     }
     throw InputError(deck.loc(card), kw.name, field, message);

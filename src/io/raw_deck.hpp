@@ -173,6 +173,7 @@ struct RawDeck {
     // Ids of materials and sections whose keyword is recognised but unsupported: parts that use
     // them are reported as unsupported rather than as dangling references.
     std::map<id_t, std::string> unsupported_materials, unsupported_sections;
+    std::vector<UnreadKeyword> unread_materials, unread_sections;  // their blocks as text (Model)
     std::string title;
     ControlSettings control;
     OutputRequests output;
@@ -195,6 +196,13 @@ struct RawDeck {
 // Rigid bodies, rigid walls and contact interfaces of the Model (io/mechanics_resolve.cpp); runs
 // after nodes, parts, elements and initial velocities are resolved.
 void resolve_mechanics(RawDeck& raw, Model& model);
+
+// Keeps a *MAT_ / *SECTION_ block that is not read into the Model (unknown keyword, refused
+// option) as text in raw.unread_materials / unread_sections, the ID field of card `id_card`
+// (10 columns, or up to its first comma) replaced by `id`, the id as resolved (parameters,
+// *INCLUDE_TRANSFORM offsets): io::write_deck writes it back for the parts that use it.
+void keep_unread_block(RawDeck& raw, const Deck& deck, const KeywordBlock& kw, std::size_t id_card, id_t id,
+                       bool is_material);
 
 // *DEFINE_CURVE(_FUNCTION) DATTYP (field i of card 1): an integer in LS-DYNA's range of data
 // types (-100..100, else an input error naming the field). Only 0 is simulated.

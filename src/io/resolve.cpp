@@ -234,6 +234,8 @@ void Resolver::curves_() {
 void Resolver::parts_() {
     m.materials = raw.materials;
     m.sections = raw.sections;
+    m.unread_materials = raw.unread_materials;
+    m.unread_sections = raw.unread_sections;
     const auto mat_index = index_by_id(
         m.materials, [](const Material& x) { return std::pair{x.id, x.loc}; },
         [](const Material& x) { return x.keyword; }, "MID", "material");

@@ -210,18 +210,21 @@ void Writer::parts_sections_materials(std::vector<bool>& part_written) {
     id_t last_hgid = 0;
     for (std::size_t i = 0; i < m.parts.size(); ++i) {
         const Part& p = m.parts[i];
-        // A material without a law in myodyn is written when the Model keeps its cards.
-        const bool unsimulated =
-            p.material == k_no_index &&
-            std::any_of(m.unsimulated_materials.begin(), m.unsimulated_materials.end(),
-                        [&](const UnsimulatedMaterial& u) { return u.id == p.material_id; });
-        if (p.section == k_no_index || (p.material == k_no_index && !unsimulated)) {
-            report.omitted.push_back(fmt::format("part {} and its elements: its {} {} is not supported", p.id,
-                                                 p.section == k_no_index ? "section" : "material",
-                                                 p.section == k_no_index ? p.section_id : p.material_id));
+        // A material or section without a law in myodyn is written when the Model keeps its cards.
+        const auto kept = [](const auto& list, id_t id) {
+            return std::any_of(list.begin(), list.end(), [&](const auto& u) { return u.id == id; });
+        };
+        const bool section_kept = p.section != k_no_index || kept(m.unread_sections, p.section_id);
+        const bool material_kept = p.material != k_no_index || kept(m.unsimulated_materials, p.material_id) ||
+                                   kept(m.unread_materials, p.material_id);
+        if (!section_kept || !material_kept) {
+            report.omitted.push_back(fmt::format("part {} and its elements: its {} {} is not in the Model", p.id,
+                                                 !section_kept ? "section" : "material",
+                                                 !section_kept ? p.section_id : p.material_id));
             continue;
         }
         const id_t mid = p.material == k_no_index ? p.material_id : m.materials[static_cast<std::size_t>(p.material)].id;
+        const id_t secid = p.section == k_no_index ? p.section_id : m.sections[static_cast<std::size_t>(p.section)].id;
         part_written[i] = true;
         const id_t hgid = hourglass(p, last_hgid);
         keyword(p.has_inertia ? "PART_INERTIA" : p.has_contact_card ? "PART_CONTACT" : p.averaged ? "PART_AVERAGED" : "PART");
@@ -230,8 +233,8 @@ void Writer::parts_sections_materials(std::vector<bool>& part_written) {
                                                  "as *{})",
                                                  p.id, p.has_inertia ? "PART_INERTIA" : "PART_CONTACT"));
         line(p.title);
-        line(card_line({int_field(p.id), int_field(m.sections[static_cast<std::size_t>(p.section)].id), int_field(mid),
-                        int_field(0), hgid == 0 ? blank_field() : int_field(hgid)}));
+        line(card_line({int_field(p.id), int_field(secid), int_field(mid), int_field(0),
+                        hgid == 0 ? blank_field() : int_field(hgid)}));
         if (p.has_inertia) {
             // Global axes (IRCS 0); the tensor is stored xx yy zz xy yz zx, the card is IXX IXY IXZ IYY IYZ IZZ.
             const rigid::InertiaOverride& o = p.inertia;
@@ -249,6 +252,12 @@ void Writer::parts_sections_materials(std::vector<bool>& part_written) {
     }
     for (const Section& sec : m.sections) section(sec);
     for (const Material& mat : m.materials) material(mat);
+    // Keywords myodyn does not read, as they were read (reported unsupported again on reading).
+    for (const auto* list : {&m.unread_sections, &m.unread_materials})
+        for (const UnreadKeyword& u : *list) {
+            keyword(u.keyword);
+            for (const std::string& c : u.cards) line(c);
+        }
 }
 
 void Writer::section(const Section& sec) {

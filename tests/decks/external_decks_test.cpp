@@ -165,14 +165,14 @@ TEST(ExternalDecks, EveryEntryDeckHoldsWhatAnIndependentCountFinds) {
 }
 
 // io::write_deck over every entry deck: the Model read from the deck, written and read again, is
-// the same Model bit for bit, and writing that one gives the same text. The one thing the writer
-// cannot write is a part whose material or section is of a keyword myodyn does not read (VIVA+:
-// *MAT_FABRIC, *MAT_SPRING_NONLINEAR_ELASTIC, *SECTION_BEAM ELFORM 1 ...; the Model has no cards
-// for them): each such part is named in the report, and the Model read back is the first one
-// without them (the VIVA+ fragments have no elements, so no element refers to them).
+// the same Model bit for bit, and writing that one gives the same text. Materials and sections of
+// keywords myodyn does not read (VIVA+: *MAT_FABRIC, *MAT_SPRING_NONLINEAR_ELASTIC, *SECTION_BEAM
+// ELFORM 1 ...) are written back as read, so every part is written. The one thing the writer cannot
+// write is an element set naming elements that were not read (VIVA+, read past missing includes):
+// named in the report, and the Model read back is the first one without it.
 TEST(ExternalDecks, EveryEntryDeckRoundTripsThroughTheWriter) {
     SKIP_WITHOUT_SHARED_DECKS();
-    std::size_t with_rigid = 0, with_walls = 0, with_contact = 0, with_unsimulated = 0;
+    std::size_t with_rigid = 0, with_walls = 0, with_contact = 0, with_unsimulated = 0, with_unread = 0;
     for (const auto& [deck, x] : entry_decks()) {
         SCOPED_TRACE(deck.string());
         const io::CompileResult first =
@@ -183,14 +183,17 @@ TEST(ExternalDecks, EveryEntryDeckRoundTripsThroughTheWriter) {
         with_walls += first.model.rigid_walls.empty() ? 0 : 1;
         with_contact += first.model.contact.empty() ? 0 : 1;
         with_unsimulated += first.model.unsimulated_materials.empty() ? 0 : 1;
+        with_unread += first.model.unread_materials.empty() && first.model.unread_sections.empty() ? 0 : 1;
         Model expected = first.model;
         std::vector<Part> kept;
         std::size_t n_unread = 0;
+        const auto in = [](const auto& list, id_t id) {
+            return std::any_of(list.begin(), list.end(), [&](const auto& u) { return u.id == id; });
+        };
         for (const Part& p : expected.parts) {
-            const bool unsimulated = std::any_of(
-                expected.unsimulated_materials.begin(), expected.unsimulated_materials.end(),
-                [&](const UnsimulatedMaterial& u) { return u.id == p.material_id; });
-            if (p.section != k_no_index && (p.material != k_no_index || unsimulated)) {
+            if ((p.section != k_no_index || in(expected.unread_sections, p.section_id)) &&
+                (p.material != k_no_index || in(expected.unsimulated_materials, p.material_id) ||
+                 in(expected.unread_materials, p.material_id))) {
                 kept.push_back(p);
                 continue;
             }
@@ -227,6 +230,7 @@ TEST(ExternalDecks, EveryEntryDeckRoundTripsThroughTheWriter) {
     EXPECT_GE(with_walls, 3u);
     EXPECT_GE(with_contact, 1u);
     EXPECT_GE(with_unsimulated, 3u);
+    EXPECT_GE(with_unread, 1u);  // VIVA+
 }
 
 TEST(ExternalDecks, Mat156CaseReadsParametersIncludesCurvesAndFunctions) {

@@ -392,6 +392,11 @@ inline void expect_same_model(const Model& a, const Model& b) {
         EXPECT_EQ(a.unsimulated_materials[i].keyword, b.unsimulated_materials[i].keyword);
         EXPECT_EQ(a.unsimulated_materials[i].cards, b.unsimulated_materials[i].cards);
     }
+    for (auto [x, y] : {std::pair{&a.unread_materials, &b.unread_materials}, {&a.unread_sections, &b.unread_sections}}) {
+        ASSERT_EQ(x->size(), y->size());
+        for (std::size_t i = 0; i < x->size(); ++i)
+            EXPECT_EQ(std::tuple((*x)[i].keyword, (*x)[i].cards, (*x)[i].id), std::tuple((*y)[i].keyword, (*y)[i].cards, (*y)[i].id));
+    }
     expect_same_rigid(a.rigid, b.rigid);
     expect_same_walls(a.rigid_walls, b.rigid_walls);
     expect_same_contact(a.contact, b.contact);

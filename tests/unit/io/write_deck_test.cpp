@@ -409,6 +409,41 @@ TEST(WriteDeck, WallsAndSurfacesMadeInCodeAreWrittenOrNamed) {
     EXPECT_EQ(named.omitted[0], "contact 3: a surface of type 3 without its definition");
 }
 
+// Materials and sections myodyn does not read (an unknown *MAT_ with its id from a parameter, a
+// *SECTION_SOLID ELFORM it refuses, in long format) are written back as read, their id resolved,
+// with the parts and elements that use them; the re-read deck reports the same unsupported list.
+TEST(WriteDeck, UnreadMaterialsAndSectionsAreWrittenBackWithTheirParts) {
+    const std::string deck = "*KEYWORD\n*PARAMETER\nI      mid        77\n" + test::TetBox{}.mesh_cards(1) +
+                             R"(*PART
+foam block
+1,16,&mid
+*SECTION_SOLID +
+                  16                  16
+*MAT_SOIL_AND_FOAM_TITLE
+crushable foam
+&mid      1.0e-9    0.5       1.0       &undefined
+*END
+)";
+    const CompileResult first = compile_deck(read_deck_from_string(deck, "in.k"));
+    ASSERT_EQ(first.model.unread_materials.size(), 1u);
+    ASSERT_EQ(first.model.unread_sections.size(), 1u);
+    EXPECT_EQ(first.model.unread_materials[0].id, 77);
+    // The ID field holds the resolved id; the rest, never read (&undefined included), as written.
+    EXPECT_EQ(first.model.unread_materials[0].cards.at(1), "        771.0e-9    0.5       1.0       &undefined");
+    EXPECT_EQ(first.model.unread_sections[0].keyword, "SECTION_SOLID +");
+    WriteReport report;
+    const std::string text = deck_text(first.model, &report);
+    EXPECT_TRUE(report.omitted.empty()) << report.omitted[0];
+    EXPECT_NE(text.find("*MAT_SOIL_AND_FOAM_TITLE\ncrushable foam\n        771.0e-9"), std::string::npos) << text;
+    const CompileResult second = compile_deck(read_deck_from_string(text, "out.k"));
+    test::expect_same_model(first.model, second.model);
+    EXPECT_EQ(deck_text(second.model), text);
+    ASSERT_EQ(second.unsupported.size(), first.unsupported.size());
+    for (std::size_t i = 0; i < first.unsupported.size(); ++i)
+        EXPECT_EQ(second.unsupported[i].what, first.unsupported[i].what);
+    EXPECT_EQ(second.model.n_elements(), 6);
+}
+
 TEST(WriteDeck, CardsAreFixedWidthUnlessAValueDoesNotFit) {
     EXPECT_EQ(card_line({int_field(12), real_field(0.5), real_field(-2)}), "        12       0.5        -2");
     // 1/3 needs 18 characters: the card switches to free format rather than lose digits.
