@@ -41,9 +41,12 @@ struct WriteReport {
 // rigid-body constraints and motions, *CONTROL_CONTACT, rigid walls, contact interfaces with the
 // sets they need (io/write_mechanics.hpp), *END; also the data read but not yet simulated (shells,
 // discrete elements, their sections, element sets, *PART_CONTACT / _AVERAGED, *CONTROL_SOLID /
-// _ENERGY / _DAMPING, *DAMPING_GLOBAL, *MAT_NULL / 003 / 024 and the parts using them).
-// What the Model holds that no card can say is listed in `report` (e.g. a part whose section is
-// of a kind myodyn does not read, a body load without a curve).
+// _ENERGY / _DAMPING, *DAMPING_GLOBAL, *MAT_NULL / 003 / 024 and the parts using them), and the
+// *MAT_ / *SECTION_ blocks myodyn does not read at all, as read (Model::unread_materials).
+// What the Model holds that no card can say is listed in `report` (e.g. an element set naming
+// elements that were not read, a body load without a curve). Other keywords the compile step
+// reports unsupported (*CONTROL_ACCURACY, *AIRBAG_..., ...) are not in the Model and not written:
+// CompileResult::unsupported lists them.
 std::string deck_text(const Model& model, WriteReport* report = nullptr);
 
 // Writes deck_text to `path` (throws std::runtime_error if the file cannot be written).
