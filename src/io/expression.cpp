@@ -184,7 +184,9 @@ public:
 
     Program function_program(std::string& name) {
         c_types_ = true;
-        returns_int_ = to_upper(expect_type("a function definition starts with its return type, e.g. 'float f(float x)'")) == "INT";
+        const std::string type =
+            expect_type("a function definition starts with its return type, e.g. 'float f(float x)'");
+        returns_int_ = to_upper(type) == "INT";
         name = expect_name("function name");
         expect_op("(");
         if (!accept_op(")")) {

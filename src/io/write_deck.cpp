@@ -223,14 +223,18 @@ void Writer::parts_sections_materials(std::vector<bool>& part_written) {
                                                  !section_kept ? p.section_id : p.material_id));
             continue;
         }
-        const id_t mid = p.material == k_no_index ? p.material_id : m.materials[static_cast<std::size_t>(p.material)].id;
+        const id_t mid =
+            p.material == k_no_index ? p.material_id : m.materials[static_cast<std::size_t>(p.material)].id;
         const id_t secid = p.section == k_no_index ? p.section_id : m.sections[static_cast<std::size_t>(p.section)].id;
         part_written[i] = true;
         const id_t hgid = hourglass(p, last_hgid);
-        keyword(p.has_inertia ? "PART_INERTIA" : p.has_contact_card ? "PART_CONTACT" : p.averaged ? "PART_AVERAGED" : "PART");
+        keyword(p.has_inertia        ? "PART_INERTIA"
+                : p.has_contact_card ? "PART_CONTACT"
+                : p.averaged         ? "PART_AVERAGED"
+                                     : "PART");
         if (static_cast<int>(p.has_inertia) + static_cast<int>(p.has_contact_card) + static_cast<int>(p.averaged) > 1)
-            report.omitted.push_back(fmt::format("part {}: more than one of *PART_INERTIA, _CONTACT, _AVERAGED (written "
-                                                 "as *{})",
+            report.omitted.push_back(fmt::format("part {}: more than one of *PART_INERTIA, _CONTACT, _AVERAGED "
+                                                 "(written as *{})",
                                                  p.id, p.has_inertia ? "PART_INERTIA" : "PART_CONTACT"));
         line(p.title);
         line(card_line({int_field(p.id), int_field(secid), int_field(mid), int_field(0),
