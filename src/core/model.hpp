@@ -123,6 +123,13 @@ struct Part {
     bool averaged = false;
     bool has_contact_card = false;
     PartContactCard contact{};
+    // The deck's SECID and MID: `section` / `material` are k_no_index when myodyn has no law for
+    // them (*MAT_NULL, ... in unsimulated_materials), and io::write_deck still names them.
+    id_t section_id = 0, material_id = 0;
+    // *PART_INERTIA: the mass properties as read (inertia tensor in global axes), which replace
+    // the elements' (the rigid body is built from them).
+    bool has_inertia = false;
+    rigid::InertiaOverride inertia{};
 };
 
 // Elements of one part: one element type, one section, one material.
@@ -182,6 +189,15 @@ struct ControlSettings {
     // *CONTROL_UNITS LENGTH TIME MASS TEMP as written (e.g. "mm" "ms" "kg"); empty without the
     // card. Names only: nothing is converted; the output labels axes with them.
     std::string unit_length, unit_time, unit_mass, unit_temperature;
+};
+
+// *CONTROL_CONTACT card 1 as used: SLSFAC and PENOPT reach every contact interface's
+// parameters, RWPNAL the rigid walls' penalty on rigid-body nodes.
+struct ControlContact {
+    bool given = false;
+    real_t slsfac = 0.1;
+    real_t rwpnal = 0;
+    int penopt = 1;
 };
 
 // One *DATABASE_<file> request: interval 0 = not requested.
@@ -267,6 +283,16 @@ struct UnsimulatedMaterial {
     SourceLoc loc;
 };
 
+// A *MAT_ or *SECTION_ keyword block myodyn does not read (an unknown keyword, or one whose
+// options it refuses), kept as text so that io::write_deck can write the parts that use it; the
+// compile step reports it as unsupported each time it is read.
+struct UnreadKeyword {
+    std::string keyword;             // the keyword line without '*', format suffix included ("SECTION_BEAM +")
+    std::vector<std::string> cards;  // its card lines as read, the ID field holding the resolved id
+    id_t id = 0;
+    SourceLoc loc;
+};
+
 // *DAMPING_GLOBAL: mass-weighted nodal damping.
 struct GlobalDamping {
     index_t curve = k_no_index;          // LCID (damping vs time); k_no_index: constant VALDMP
@@ -284,6 +310,7 @@ enum class OpCode : std::uint8_t {
     store,          // slots[a] = pop()
     store_int,      // slots[a] = trunc(pop()) (an int local)
     add, sub, mul, div, pow, neg,
+    div_int,        // C division of two ints: trunc(a / b) (a and b hold integral values)
     less, less_equal, greater, greater_equal, equal, not_equal,
     logical_and, logical_or, logical_not,
     call_math,      // a = MathFunction, b = argument count
@@ -351,6 +378,7 @@ struct CurveFunction {
     std::string source;
     Program program;       // one argument: TIME
     real_t sfa = 1, sfo = 1, offa = 0, offo = 0;
+    int sidr = 0, dattyp = 0;  // as read (only SIDR 0/2, DATTYP 0 are simulated; see Curve)
     SourceLoc loc;
 };
 
@@ -376,6 +404,7 @@ struct Model {
     std::vector<PrescribedMotion> prescribed_motions;  // *BOUNDARY_PRESCRIBED_MOTION_NODE/_SET, per node and dof
 
     ControlSettings control;
+    ControlContact control_contact;
     OutputRequests output;
 
     // Rigid bodies (*MAT_RIGID parts, nodal rigid bodies), rigid walls and contact interfaces
@@ -398,6 +427,7 @@ struct Model {
     ControlDamping control_damping;
     std::vector<GlobalDamping> global_damping;
     std::vector<UnsimulatedMaterial> unsimulated_materials;
+    std::vector<UnreadKeyword> unread_materials, unread_sections;  // not read at all (see UnreadKeyword)
 
     index_t n_nodes() const { return static_cast<index_t>(node_ids.size()); }
     index_t n_elements() const;

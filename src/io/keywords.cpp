@@ -152,6 +152,7 @@ void read_section_solid(const Context& c) {
     if (s.elform != 10 && s.elform != 1 && s.elform != 2 && s.elform != 13) {
         c.raw.unsupported_sections[s.id] = fmt::format("*SECTION_SOLID ELFORM {}", s.elform);
         c.raw.report_unsupported(c.raw.unsupported_sections[s.id], f.loc());
+        keep_unread_block(c.raw, c.deck, c.kw, d, s.id, false);
         return;
     }
     c.raw.sections.push_back(s);
@@ -165,6 +166,7 @@ void read_section_beam(const Context& c) {
     if (s.elform != 3) {
         c.raw.unsupported_sections[s.id] = fmt::format("*SECTION_BEAM ELFORM {}", s.elform);
         c.raw.report_unsupported(c.raw.unsupported_sections[s.id], f.loc());
+        keep_unread_block(c.raw, c.deck, c.kw, d, s.id, false);
         return;
     }
     c.require_cards(d + 2, "A RAMPT STRESS (truss)");
@@ -292,8 +294,11 @@ void read_define_curve(const Context& c) {
     auto f = c.fields(d, {"LCID", "SIDR", "SFA", "SFO", "OFFA", "OFFO", "DATTYP"});
     Curve curve;
     curve.id = f.required_id(0, IdKind::curve);
-    if (f.integer(1, 0) == 1) c.raw.report_unsupported("*DEFINE_CURVE SIDR 1 (dynamic relaxation)", f.loc());
-    if (f.integer(6, 0) != 0) c.raw.report_unsupported("*DEFINE_CURVE DATTYP != 0", f.loc());
+    curve.sidr = static_cast<int>(f.integer(1, 0));
+    if (curve.sidr < 0 || curve.sidr > 2) f.fail(1, fmt::format("SIDR must be 0, 1 or 2, got {}", curve.sidr));
+    if (curve.sidr == 1) c.raw.report_unsupported("*DEFINE_CURVE SIDR 1 (dynamic relaxation)", f.loc());
+    curve.dattyp = read_dattyp(f, 6);
+    if (curve.dattyp != 0) c.raw.report_unsupported(dattyp_refusal("DEFINE_CURVE", curve.dattyp), f.loc());
     real_t sfa = f.real(2, 1.0), sfo = f.real(3, 1.0);
     if (sfa == 0) sfa = 1.0;
     if (sfo == 0) sfo = 1.0;
@@ -446,6 +451,7 @@ const std::vector<KeywordSpec>& keyword_table() {
         {"PART_INERTIA", {}, [](const Context& c) {
              const PartInertiaCard p = read_part_inertia(c.deck, c.kw);
              c.raw.parts.push_back(RawPart{p.pid, p.secid, p.mid, p.title, p.loc});
+             c.raw.parts.back().hgid = p.hgid;
              c.raw.mech.inertias.push_back(p);
          }},
         {"RIGIDWALL_PLANAR", {"ID", "FINITE", "FORCES", "MOVING", "ORTHO"},
@@ -647,10 +653,33 @@ void note_unsupported_id(RawDeck& raw, const Deck& deck, const KeywordBlock& kw)
     }
     const auto id = parse_integer(v);
     if (!id) return;
-    (is_mat ? raw.unsupported_materials : raw.unsupported_sections)[offset_id(deck, kw, *id, is_mat ? IdKind::material : IdKind::other)] = "*" + kw.name;
+    const id_t resolved = offset_id(deck, kw, *id, is_mat ? IdKind::material : IdKind::other);
+    (is_mat ? raw.unsupported_materials : raw.unsupported_sections)[resolved] = "*" + kw.name;
+    keep_unread_block(raw, deck, kw, d, resolved, is_mat);
 }
 
 }  // namespace
+
+void keep_unread_block(RawDeck& raw, const Deck& deck, const KeywordBlock& kw, std::size_t id_card, id_t id,
+                       bool is_material) {
+    auto& list = is_material ? raw.unread_materials : raw.unread_sections;
+    for (const UnreadKeyword& k : list)
+        if (k.id == id && k.loc.line == kw.line && k.loc.file == deck.loc(kw).file) return;  // refused twice
+    UnreadKeyword u;
+    u.keyword = kw.name + (kw.format == FieldFormat::long_format ? " +" : kw.format == FieldFormat::i10 ? " %" : "");
+    u.id = id;
+    u.loc = deck.loc(kw);
+    for (const Card& c : kw.cards) u.cards.push_back(c.text);
+    if (id_card < u.cards.size()) {
+        std::string& t = u.cards[id_card];
+        const std::size_t comma = t.find(',');
+        const std::size_t w = static_cast<std::size_t>(field_width(10, kw.format));
+        const std::string text = fmt::format("{}", id);
+        if (comma != std::string::npos) t = text + t.substr(comma);
+        else t = fmt::format("{:>{}}", text, w) + (t.size() > w ? t.substr(w) : std::string());
+    }
+    list.push_back(std::move(u));
+}
 
 // Keywords whose handlers convert every dimensioned field with the *INCLUDE_TRANSFORM unit factors
 // (Fields::quantity / position / direction). Any other keyword in a unit-converted include is

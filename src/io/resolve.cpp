@@ -234,6 +234,8 @@ void Resolver::curves_() {
 void Resolver::parts_() {
     m.materials = raw.materials;
     m.sections = raw.sections;
+    m.unread_materials = raw.unread_materials;
+    m.unread_sections = raw.unread_sections;
     const auto mat_index = index_by_id(
         m.materials, [](const Material& x) { return std::pair{x.id, x.loc}; },
         [](const Material& x) { return x.keyword; }, "MID", "material");
@@ -247,6 +249,8 @@ void Resolver::parts_() {
         part.averaged = p.averaged;
         part.has_contact_card = p.has_contact_card;
         part.contact = p.contact;
+        part.section_id = p.section;
+        part.material_id = p.material;
         if (const auto it = sec_index.find(p.section); it != sec_index.end()) {
             part.section = it->second;
         } else if (raw.unsupported_sections.count(p.section) == 0) {

@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "io/write_mechanics.hpp"
 #include "material/hyperelastic_common.hpp"
 
 namespace myodyn::io {
@@ -80,6 +81,7 @@ struct Writer {
     void title_and_controls();
     void nodes();
     void parts_sections_materials(std::vector<bool>& part_written);
+    id_t hourglass(const Part& p, id_t& last_hgid);
     void material(const Material& mat);
     void elements(const std::vector<bool>& part_written);
     void section(const Section& sec);
@@ -108,6 +110,11 @@ void Writer::title_and_controls() {
                     c.dt_max_curve == k_no_index ? blank_field() : int_field(curve_id(c.dt_max_curve))}));
     keyword("CONTROL_BULK_VISCOSITY");
     line(card_line({real_field(c.bulk_q1), real_field(c.bulk_q2)}));
+    if (!c.unit_length.empty() || !c.unit_time.empty() || !c.unit_mass.empty() || !c.unit_temperature.empty()) {
+        keyword("CONTROL_UNITS");
+        line(card_line({text_field(c.unit_length), text_field(c.unit_time), text_field(c.unit_mass),
+                        text_field(c.unit_temperature)}));
+    }
 }
 
 void Writer::nodes() {
@@ -183,26 +190,65 @@ void Writer::material(const Material& mat) {
     }
 }
 
+// *HOURGLASS for a part whose settings are not the defaults (IHQ 1, QM 0.1, no Q1/Q2 override);
+// returns its HGID (0: none needed). IHQ and QM are written, so *CONTROL_HOURGLASS does not enter.
+id_t Writer::hourglass(const Part& p, id_t& last_hgid) {
+    if (p.hourglass_ihq == 1 && p.hourglass_qm == 0.1 && p.bulk_q1 < 0 && p.bulk_q2 < 0) return 0;
+    keyword("HOURGLASS");
+    const bool q = p.bulk_q1 >= 0 || p.bulk_q2 >= 0;
+    if (q && (p.bulk_q1 <= 0 || p.bulk_q2 <= 0))
+        report.omitted.push_back(fmt::format("part {}: bulk-viscosity override Q1 {} Q2 {} (*HOURGLASS reads 0 as "
+                                             "the default)",
+                                             p.id, p.bulk_q1, p.bulk_q2));
+    line(card_line({int_field(++last_hgid), int_field(p.hourglass_ihq), real_field(p.hourglass_qm), blank_field(),
+                    q ? real_field(p.bulk_q1) : blank_field(), q ? real_field(p.bulk_q2) : blank_field()}));
+    return last_hgid;
+}
+
 void Writer::parts_sections_materials(std::vector<bool>& part_written) {
     part_written.assign(m.parts.size(), false);
+    id_t last_hgid = 0;
     for (std::size_t i = 0; i < m.parts.size(); ++i) {
         const Part& p = m.parts[i];
-        if (p.section == k_no_index || p.material == k_no_index) {
-            report.omitted.push_back(fmt::format("part {} and its elements: its {} is not supported", p.id,
-                                                 p.section == k_no_index ? "section" : "material"));
+        // A material or section without a law in myodyn is written when the Model keeps its cards.
+        const auto kept = [](const auto& list, id_t id) {
+            return std::any_of(list.begin(), list.end(), [&](const auto& u) { return u.id == id; });
+        };
+        const bool section_kept = p.section != k_no_index || kept(m.unread_sections, p.section_id);
+        const bool material_kept = p.material != k_no_index || kept(m.unsimulated_materials, p.material_id) ||
+                                   kept(m.unread_materials, p.material_id);
+        if (!section_kept || !material_kept) {
+            report.omitted.push_back(fmt::format("part {} and its elements: its {} {} is not in the Model", p.id,
+                                                 !section_kept ? "section" : "material",
+                                                 !section_kept ? p.section_id : p.material_id));
             continue;
         }
-        const Material& mat = m.materials[static_cast<std::size_t>(p.material)];
+        const id_t mid =
+            p.material == k_no_index ? p.material_id : m.materials[static_cast<std::size_t>(p.material)].id;
+        const id_t secid = p.section == k_no_index ? p.section_id : m.sections[static_cast<std::size_t>(p.section)].id;
         part_written[i] = true;
-        keyword(p.has_contact_card ? "PART_CONTACT" : p.averaged ? "PART_AVERAGED" : "PART");
-        if (p.has_contact_card && p.averaged)
-            report.omitted.push_back(fmt::format("part {}: *PART_AVERAGED with a contact card (written as "
-                                                 "*PART_CONTACT)",
-                                                 p.id));
+        const id_t hgid = hourglass(p, last_hgid);
+        keyword(p.has_inertia        ? "PART_INERTIA"
+                : p.has_contact_card ? "PART_CONTACT"
+                : p.averaged         ? "PART_AVERAGED"
+                                     : "PART");
+        if (static_cast<int>(p.has_inertia) + static_cast<int>(p.has_contact_card) + static_cast<int>(p.averaged) > 1)
+            report.omitted.push_back(fmt::format("part {}: more than one of *PART_INERTIA, _CONTACT, _AVERAGED "
+                                                 "(written as *{})",
+                                                 p.id, p.has_inertia ? "PART_INERTIA" : "PART_CONTACT"));
         line(p.title);
-        line(card_line({int_field(p.id), int_field(m.sections[static_cast<std::size_t>(p.section)].id),
-                        int_field(mat.id)}));
-        if (p.has_contact_card) {
+        line(card_line({int_field(p.id), int_field(secid), int_field(mid), int_field(0),
+                        hgid == 0 ? blank_field() : int_field(hgid)}));
+        if (p.has_inertia) {
+            // Global axes (IRCS 0); the tensor is stored xx yy zz xy yz zx, the card is IXX IXY IXZ IYY IYZ IZZ.
+            const rigid::InertiaOverride& o = p.inertia;
+            line(card_line({real_field(o.com[0]), real_field(o.com[1]), real_field(o.com[2]), real_field(o.mass),
+                            int_field(0), int_field(0)}));
+            line(card_line({real_field(o.inertia[0]), real_field(o.inertia[3]), real_field(o.inertia[5]),
+                            real_field(o.inertia[1]), real_field(o.inertia[4]), real_field(o.inertia[2])}));
+            line(card_line({real_field(o.v[0]), real_field(o.v[1]), real_field(o.v[2]), real_field(o.w[0]),
+                            real_field(o.w[1]), real_field(o.w[2])}));
+        } else if (p.has_contact_card) {
             const PartContactCard& c = p.contact;
             line(card_line({real_field(c.fs), real_field(c.fd), real_field(c.dc), real_field(c.vc), real_field(c.optt),
                             real_field(c.sft), real_field(c.ssf)}));
@@ -210,6 +256,12 @@ void Writer::parts_sections_materials(std::vector<bool>& part_written) {
     }
     for (const Section& sec : m.sections) section(sec);
     for (const Material& mat : m.materials) material(mat);
+    // Keywords myodyn does not read, as they were read (reported unsupported again on reading).
+    for (const auto* list : {&m.unread_sections, &m.unread_materials})
+        for (const UnreadKeyword& u : *list) {
+            keyword(u.keyword);
+            for (const std::string& c : u.cards) line(c);
+        }
 }
 
 void Writer::section(const Section& sec) {
@@ -284,8 +336,27 @@ void Writer::read_only_elements(const std::vector<bool>& part_written) {
                         real_field(de.offset[e], 16)}));
     }
     if (dropped) report.omitted.push_back("shells or discrete elements of parts that are not written");
-    auto sets = [&](const char* name, const std::vector<ElementSet>& list) {
+    // A set is written when all its members are (the reader refuses a set with a missing member
+    // unless includes are missing, as when the Model was read with --allow-missing-includes).
+    std::vector<id_t> written_shells, written_solids;
+    for (std::size_t e = 0; e < sh.ids.size(); ++e)
+        if (part_written[static_cast<std::size_t>(sh.part[e])]) written_shells.push_back(sh.ids[e]);
+    for (const ElementBlock& b : m.blocks)
+        if (b.type != ElementType::truss && part_written[static_cast<std::size_t>(b.part)])
+            written_solids.insert(written_solids.end(), b.element_ids.begin(), b.element_ids.end());
+    std::sort(written_shells.begin(), written_shells.end());
+    std::sort(written_solids.begin(), written_solids.end());
+    auto sets = [&](const char* name, const std::vector<ElementSet>& list, const std::vector<id_t>& written) {
         for (const ElementSet& set : list) {
+            const auto missing = std::find_if(set.elements.begin(), set.elements.end(), [&](id_t e) {
+                return !std::binary_search(written.begin(), written.end(), e);
+            });
+            if (missing != set.elements.end()) {
+                report.omitted.push_back(fmt::format("*{} {}: its element {} is not in the deck (not read, or "
+                                                     "of a part that is not written)",
+                                                     name, set.id, *missing));
+                continue;
+            }
             keyword(name);
             line(card_line({int_field(set.id)}));
             for (std::size_t i = 0; i < set.elements.size(); i += 8) {
@@ -296,13 +367,8 @@ void Writer::read_only_elements(const std::vector<bool>& part_written) {
             }
         }
     };
-    const bool all_parts = std::all_of(part_written.begin(), part_written.end(), [](bool b) { return b; });
-    if (all_parts) {
-        sets("SET_SHELL_LIST", m.shell_sets);
-        sets("SET_SOLID", m.solid_sets);
-    } else if (!m.shell_sets.empty() || !m.solid_sets.empty()) {
-        report.omitted.push_back("element sets (some parts are not written: their members could be missing)");
-    }
+    sets("SET_SHELL_LIST", m.shell_sets, written_shells);
+    sets("SET_SOLID", m.solid_sets, written_solids);
 }
 
 void Writer::read_only_controls() {
@@ -324,7 +390,7 @@ void Writer::read_only_controls() {
         line(card_line({int_field(c.nrcyck), real_field(c.drtol), real_field(c.drfctr), real_field(c.drterm),
                         real_field(c.tssfdr), int_field(c.irelal), real_field(c.edttl), int_field(c.idrflg)}));
     }
-    for (const UnsimulatedMaterial& u : m.unsimulated_materials) {  // parts using them are omitted
+    for (const UnsimulatedMaterial& u : m.unsimulated_materials) {  // parts name them by MID
         keyword(u.keyword);
         for (std::size_t c = 0; c < u.cards.size(); ++c) {
             std::vector<OutField> f;
@@ -365,13 +431,18 @@ void Writer::elements(const std::vector<bool>& part_written) {
 void Writer::curves() {
     for (const Curve& c : m.curves) {
         keyword("DEFINE_CURVE");
-        line(card_line({int_field(c.id)}));
+        // The points are written scaled and offset: SFA SFO 1, OFFA OFFO 0.
+        if (c.sidr != 0 || c.dattyp != 0)
+            line(card_line({int_field(c.id), int_field(c.sidr), real_field(1), real_field(1), real_field(0),
+                            real_field(0), int_field(c.dattyp)}));
+        else
+            line(card_line({int_field(c.id)}));
         for (std::size_t i = 0; i < c.x.size(); ++i) line(card_line({real_field(c.x[i], 20), real_field(c.y[i], 20)}));
     }
     for (const CurveFunction& c : m.curve_functions) {
         keyword("DEFINE_CURVE_FUNCTION");
-        line(card_line({int_field(c.id), int_field(0), real_field(c.sfa), real_field(c.sfo), real_field(c.offa),
-                        real_field(c.offo)}));
+        line(card_line({int_field(c.id), int_field(c.sidr), real_field(c.sfa), real_field(c.sfo), real_field(c.offa),
+                        real_field(c.offo), c.dattyp == 0 ? blank_field() : int_field(c.dattyp)}));
         line(c.source);
     }
     for (const Function& f : m.functions) {
@@ -492,13 +563,7 @@ std::string deck_text(const Model& model, WriteReport* report) {
     w.read_only_controls();
     w.curves();
     w.conditions();
-    if (!model.rigid.empty()) w.report.omitted.push_back("rigid bodies (*PART_INERTIA, *CONSTRAINED_*)");
-    if (!model.rigid_walls.empty()) w.report.omitted.push_back("rigid walls");
-    if (!model.contact.empty()) w.report.omitted.push_back("contact interfaces");
-    for (const Part& p : model.parts)
-        if (p.hourglass_ihq != 1 || p.hourglass_qm != 0.1 || p.bulk_q1 >= 0 || p.bulk_q2 >= 0) {
-            w.report.omitted.push_back(fmt::format("hourglass settings of part {}", p.id));
-        }
+    detail::write_mechanics(model, w.report, w.s);
     w.line("*END");
     return std::move(w.s);
 }
