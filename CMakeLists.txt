@@ -32,6 +32,10 @@ file(GLOB_RECURSE MYODYN_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp
 add_library(myodyn_lib STATIC ${MYODYN_SOURCES})
 target_include_directories(myodyn_lib PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_compile_options(myodyn_lib PRIVATE ${MYODYN_WARNINGS})
+# No fused multiply-add contraction (GCC contracts a * b + c in C++ whenever the target has FMA,
+# -std=c++20 or not): the two-lane element kernels (src/material/lanes.hpp) rely on a lane rounding
+# exactly as the one-element code does, and results should not change with -march.
+target_compile_options(myodyn_lib PUBLIC -ffp-contract=off)
 target_compile_definitions(myodyn_lib PUBLIC MYODYN_VERSION="${PROJECT_VERSION}"
                            MYODYN_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
 target_include_directories(myodyn_lib SYSTEM PRIVATE ${GMSH_INCLUDE_DIR})

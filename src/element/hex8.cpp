@@ -330,10 +330,13 @@ struct HexLaneOut {
     T s[6], q, f[24], dt, work, damping, hourglass;
     Failure why = Failure::none;  // one lane (T = real_t): why the mask is false
     real_t value = 0;
+    bool law_failed = false;      // the law's stress was not finite (it is in s)
 };
 
 // One element (T = real_t) or two (T = d2) from e: material(F, s, wave_modulus) -> mask gives the
-// stress. T = d2 needs the reference cache and a law without viscous damping (MU).
+// stress. T = d2 needs the reference cache and a law without viscous damping (MU: the caller
+// checks). On a failure of one element, out.why and out.value say why (and out.s holds the law's
+// stress when the law failed).
 template <class T, class Material>
 lanes::mask_t<T> hex_hyper_body(const HexContext& cx, index_t e, lanes::mask_t<T> material_ok, Material&& material,
                                 HexLaneOut<T>& out) {
@@ -407,12 +410,14 @@ lanes::mask_t<T> hex_hyper_body(const HexContext& cx, index_t e, lanes::mask_t<T
     } else if (!any_lane(ok)) {
         return ok;
     }
-    T s_old[6], s[6], wave_modulus;
+    T s_old[6], s[6] = {zero, zero, zero, zero, zero, zero}, wave_modulus = zero;
     for (int k = 0; k < 6; ++k) s_old[k] = lane_at(sp, us(k), zero);
     ok = lanes::both(ok, material(F, s, wave_modulus));
     for (int k = 0; k < 6; ++k) ok = lanes::both(ok, lanes::abs(s[k]) < std::numeric_limits<real_t>::infinity());
     if constexpr (w == 1) {
-        if (!ok) {
+        if (!ok) {  // the law's stress is kept, as evaluated (it shows at the abort)
+            for (int k = 0; k < 6; ++k) out.s[k] = s[k];
+            out.law_failed = true;
             out.why = Failure::not_finite;
             out.value = vol;
             return false;
@@ -571,13 +576,15 @@ HexRangeResult hex8_hyperelastic_forces(const ElementBlock& block, const Law& la
     auto single = [&](index_t e) {
         const std::size_t ue = us(e);
         real_t* hist = hs > 0 ? history + hs * ue : nullptr;
-        HexLaneOut<real_t> o;
+        HexLaneOut<real_t> o{};
         const bool ok = hex_hyper_body(cx, e, true, [&](const real_t F[9], real_t s[6], real_t& m) {
             const material::PointResult pr = law.evaluate(F, in.dt, hist, hist, s);
             m = pr.wave_modulus;
             return pr.ok;
         }, o);
         if (!ok) {
+            if (o.law_failed)  // the law's stress stays, as before the element bodies were shared
+                for (int k = 0; k < 6; ++k) stress[6 * ue + us(k)] = o.s[k];
             fail_element(r, o.why, e, o.value, corner_force + 24 * ue, elem_dt);
             return;
         }
@@ -609,7 +616,8 @@ HexRangeResult hex8_hyperelastic_forces(const ElementBlock& block, const Law& la
         r.dt_min = std::min(r.dt_min, o.dt[l]);
     };
     bool pairs = false;
-    if constexpr (std::is_same_v<Law, material::Ogden>) pairs = cache != nullptr && law.prony.n_terms == 0;
+    // Pairs need the reference cache and no viscous damping (the two-lane body leaves MU out).
+    if constexpr (std::is_same_v<Law, material::Ogden>) pairs = cache != nullptr && law.prony.n_terms == 0 && !(mu_v > 0);
     if (!pairs) {
         for (index_t e = e0; e < e1; ++e) single(e);
         return r;
@@ -617,7 +625,7 @@ HexRangeResult hex8_hyperelastic_forces(const ElementBlock& block, const Law& la
     if constexpr (std::is_same_v<Law, material::Ogden>) {
         // One element of an odd range through the same stages as a lane (the same bits as in a pair).
         auto odd = [&](index_t e) {
-            HexLaneOut<real_t> o;
+            HexLaneOut<real_t> o{};
             bool ok;
             if (law.all_even) {
                 ok = hex_hyper_body(cx, e, true, [&](const real_t F[9], real_t s[6], real_t& m) {
@@ -652,7 +660,7 @@ HexRangeResult hex8_hyperelastic_forces(const ElementBlock& block, const Law& la
         };
         const index_t pairs_end = e0 + 2 * ((e1 - e0) / 2);
         for (index_t e = e0; e < pairs_end; e += 2) {
-            HexLaneOut<lanes::d2> o;
+            HexLaneOut<lanes::d2> o{};
             lanes::m2 ok;
             if (law.all_even) {
                 ok = hex_hyper_body(cx, e, lanes::m2{-1, -1}, [&](const lanes::d2 F[9], lanes::d2 s[6], lanes::d2& m) {

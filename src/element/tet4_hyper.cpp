@@ -163,7 +163,10 @@ RangeResult tet4_hyper_generic(const ElementBlock& block, const Law& law, BlockS
         real_t cmax2 = 0;
         for (int a = 0; a < 4; ++a)
             cmax2 = std::max(cmax2, cf[a][0] * cf[a][0] + cf[a][1] * cf[a][1] + cf[a][2] * cf[a][2]);
-        // Compression (tr D < 0; none at set-up, dt = 0: no bulk viscosity then).
+        // Compression (tr D = tr_m / six_vm < 0, the signs compared without the division; none at
+        // set-up, dt = 0: no bulk viscosity then). Unlike the division this takes a degenerate
+        // mid-step geometry (six_vm = 0) as not compressing: no infinite q (the end-of-step volume
+        // is what is checked).
         const bool compressing = dt > 0 && ((tr_m < 0 && six_vm > 0) || (tr_m > 0 && six_vm < 0));
         real_t q = 0, rho = 0, c = 0, len = 0;
         if (compressing || mu_v > 0) {
@@ -413,7 +416,7 @@ RangeResult tet4_ogden_pairs(const ElementBlock& block, const material::Ogden& l
             T F[9], h[9], bm[6], jm1, j;
             lane_deformation_gradient(c, e, F);
             material::lane_kinematics(F, h, bm, jm1, j);
-            Tet4LaneOut<T> o;
+            Tet4LaneOut<T> o{};
             const auto ok = tet4_ogden_lanes(c, e, j > 0.0, [&](T sn[6], T& m) { material::ogden_even_stress(law, bm, jm1, j, sn, m); }, o);
             return std::pair{ok, o};
         };
@@ -456,7 +459,7 @@ RangeResult tet4_ogden_pairs(const ElementBlock& block, const material::Ogden& l
         }
         for (int p = 0; p < np; ++p) {
             const index_t e = b0 + 2 * p;
-            Tet4LaneOut<lanes::d2> o;
+            Tet4LaneOut<lanes::d2> o{};
             const lanes::m2 ok = tet4_ogden_lanes(c, e, lanes::both(sp[p].regular, powers_ok[p]),
                                                   [&](lanes::d2 sn[6], lanes::d2& m) { material::ogden_stress(law, sp[p], xpow[p], sn, m); }, o);
             for (int l = 0; l < 2; ++l) {
@@ -477,7 +480,7 @@ RangeResult tet4_ogden_pairs(const ElementBlock& block, const material::Ogden& l
         const bool powers = one.regular && material::ogden_stretch_powers(law, one.beta, x);
         if (!powers)
             for (int k = 0; k < nx; ++k) x[k] = 0;
-        Tet4LaneOut<real_t> o;
+        Tet4LaneOut<real_t> o{};
         const bool ok = tet4_ogden_lanes(c, e, powers, [&](real_t sn[6], real_t& m) { material::ogden_stress(law, one, x, sn, m); }, o);
         commit(e, ok, o.s, o.q, o.f, o.dt, o.work, o.damping);
     }

@@ -1,8 +1,9 @@
 // Code written once for one element (T = real_t) and for two at a time (T = lanes::d2, the two
 // lanes of an SSE2 register, GCC vector extensions): the kernels that evaluate pairs of elements
-// (element/tet4_hyper.cpp) use the same template for the pair and for a single element, so every
+// (element/tet4_hyper.cpp, element/hex8.cpp) use the same template for the pair and for a single element, so every
 // element gets the same bits whichever partner it had (a lane of a packed IEEE operation rounds as
-// the scalar operation does; the build keeps FMA contraction off, -std=c++20 being ISO mode).
+// the scalar operation does; CMakeLists.txt sets -ffp-contract=off, without which GCC fuses a * b + c
+// on FMA targets in either form, differently).
 // Only element-wise arithmetic, comparisons and selects are used: no horizontal operation, no
 // reassociation.
 #pragma once

@@ -210,12 +210,13 @@ PointResult Ogden::finish(const real_t F[9], const Prepared& pre, real_t dt, con
     } else if (pre.separated && ogden_stretch_powers(*this, pre.sp.beta, x)) {
         ogden_stress(*this, pre.sp, x, sigma, modulus);
     } else {
-        // Two stretches close (or equal), or none at all: the eigenvectors (eigen_sym3), the same
-        // stretch powers and principal stresses.
+        // Two stretches close (or equal), none at all, or stretch powers beyond the regular range:
+        // the eigenvectors (eigen_sym3), the same stretch powers and principal stresses.
         const SymEigen3 e = eigen_sym3(kin.bm);
         for (int k = 0; k < 3; ++k)  // a NaN fails one of the tests
             if (!(e.value[k] > -1.0) || !(e.value[k] < 1e300)) return failed_point(sigma);
-        if (!(kin.j > 0) || !ogden_stretch_powers(*this, e.value, x)) return failed_point(sigma);
+        if (!(kin.j > 0)) return failed_point(sigma);
+        ogden_stretch_powers(*this, e.value, x, /*checked=*/false);  // beyond e^700: inf, not finite below
         real_t tau[3], shear_t;
         ogden_principal_kirchhoff(*this, x, tau, shear_t);
         const real_t inv_j = 1.0 / kin.j;

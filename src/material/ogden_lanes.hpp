@@ -94,8 +94,9 @@ inline void ogden_spectrum(const T F[9], OgdenSpectrum<T>& sp) {
 
 // Stage 2, one element: x[3 i + k] = lb_k^alpha_i - 1 = expm1(alpha_i ln lb_k) with
 // ln lb_k = log1p(beta_k) / 2 - mean; false when an argument is beyond k_ogden_expm1_max (then x
-// is not set). beta from a regular spectrum.
-inline bool ogden_stretch_powers(const Ogden& o, const real_t beta[3], real_t* x) {
+// is not set) unless checked is false (then expm1 of any argument: huge stretches give inf, which
+// the caller's finiteness test catches). beta > -1.
+inline bool ogden_stretch_powers(const Ogden& o, const real_t beta[3], real_t* x, bool checked = true) {
     real_t l[3];
     for (int k = 0; k < 3; ++k) l[k] = 0.5 * std::log1p(beta[k]);
     const real_t lmean = (l[0] + l[1] + l[2]) * (1.0 / 3.0);
@@ -103,7 +104,7 @@ inline bool ogden_stretch_powers(const Ogden& o, const real_t beta[3], real_t* x
     const real_t lmax = std::max(std::fabs(lb[0]), std::max(std::fabs(lb[1]), std::fabs(lb[2])));
     real_t amax = 0;
     for (int i = 0; i < o.n_terms; ++i) amax = std::max(amax, std::fabs(o.alpha[i]));
-    if (!(amax * lmax <= k_ogden_expm1_max)) return false;
+    if (checked && !(amax * lmax <= k_ogden_expm1_max)) return false;
     for (int i = 0; i < o.n_terms; ++i)
         for (int k = 0; k < 3; ++k) x[3 * i + k] = std::expm1(o.alpha[i] * lb[k]);
     return true;

@@ -14,7 +14,9 @@
 #include "element/hex8.hpp"
 #include "element/tet4_geometry.hpp"
 #include "element/tet4_hyper.hpp"
+#include "element/hexa_geometry.hpp"
 #include "material/ogden.hpp"
+#include "material/ogden_lanes.hpp"
 #include "unit/element/solid_mesh.hpp"
 
 namespace myodyn::element {
@@ -56,7 +58,9 @@ struct Mesh {
     explicit Mesh(index_t count, unsigned seed) : n(count) {
         std::mt19937 rng(seed);
         std::uniform_real_distribution<double> u(-1, 1);
-        const double ref[4][3] = {{0, 0, 0}, {1.0, 0.1, 0}, {0.2, 0.9, 0.1}, {0.1, 0.2, 1.1}};
+        // The unit right tet: its edges are the axes, so G = I exactly and F = I or a dyadic F
+        // (the special cases below) comes out of the positions without round-off.
+        const double ref[4][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
         ElementBlock b;
         b.type = ElementType::tet4;
         b.part = 0;
@@ -69,10 +73,10 @@ struct Mesh {
                 case 3:  // F = I: no deviator (eigenvector path)
                     for (int k = 0; k < 9; ++k) f[k] = k % 4 == 0 ? 1.0 : 0.0;
                     break;
-                case 7:  // uniaxial: two equal stretches (eigenvector path)
+                case 7:  // uniaxial: two exactly equal stretches (eigenvector path)
                     for (int k = 0; k < 9; ++k) f[k] = 0;
-                    f[0] = 1.2;
-                    f[4] = f[8] = 1.0 / std::sqrt(1.2);
+                    f[0] = 1.25;
+                    f[4] = f[8] = 0.875;
                     break;
                 case 11:  // tiny strain, general: the small-strain accuracy of log1p/expm1
                     for (int k = 0; k < 9; ++k) f[k] = (k % 4 == 0 ? 1.0 : 0.0) + 1e-7 * u(rng);
@@ -132,12 +136,12 @@ struct Outputs {
 
 // Runs the kernel over the given consecutive ranges (covering 0..n) and collects the outputs; the
 // range sums are combined in element order as the solver combines its tasks.
-Outputs run(Mesh& m, const material::Ogden& law, const std::vector<index_t>& cuts) {
+Outputs run(Mesh& m, const material::Ogden& law, const std::vector<index_t>& cuts, double dt = 1e-3) {
     m.reset();
     Outputs o;
     o.corner.assign(12 * us(m.n), -7);
     o.dt.assign(us(m.n), -7);
-    const StepInput in{m.x.data(), m.v.data(), 1e-3, 1.5, 0.06};
+    const StepInput in{m.x.data(), m.v.data(), dt, 1.5, 0.06};
     for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
         const RangeResult r =
             tet4_hyperelastic_forces(m.model.blocks[0], law, m.bs, in, cuts[k], cuts[k + 1], o.corner.data(), o.dt.data());
@@ -182,11 +186,26 @@ TEST_P(Tet4OgdenPairs, EveryElementGetsTheSameBitsWhateverItsPartner) {
             EXPECT_NEAR(whole.sum.damping_work, o.sum.damping_work, 1e-13 * std::fabs(whole.sum.damping_work));
         }
     }
-    // Both branches of the step were exercised: some elements compress (bulk q > 0), some do not.
-    int compressed = 0;
+    // Both branches of the step were exercised: some elements compress (bulk q > 0), some do not,
+    // also within one pair.
+    int compressed = 0, mixed_pairs = 0;
     for (real_t q : whole.q) compressed += q > 0;
+    for (index_t e = 0; e + 1 < m.n; e += 2) mixed_pairs += (whole.q[us(e)] > 0) != (whole.q[us(e) + 1] > 0);
     EXPECT_GT(compressed, 5);
     EXPECT_LT(compressed, 96);
+    EXPECT_GT(mixed_pairs, 3);
+    // The special elements are off the general path (the fallback is exercised, paired with
+    // regular partners: elements 3 and 7 sit in the pairs (2, 3) and (6, 7)).
+    if (!law.all_even)
+        for (index_t e : {index_t{3}, index_t{7}, index_t{16}, index_t{20}}) {
+            material::OgdenSpectrum<real_t> sp;
+            material::ogden_spectrum(&m.F[9 * us(e)], sp);
+            EXPECT_FALSE(sp.regular) << "element " << e;
+        }
+    // At set-up (dt = 0: no rates, no bulk viscosity) the same holds.
+    const Outputs set_up = run(m, law, {0, 101}, 0.0), set_up_single = run(m, law, single, 0.0);
+    expect_same_bits(set_up.corner, set_up_single.corner, "corner force at dt = 0");
+    expect_same_bits(set_up.dt, set_up_single.dt, "element step at dt = 0");
 }
 
 TEST_P(Tet4OgdenPairs, StressIsTheLawsToRoundOff) {
@@ -249,6 +268,9 @@ struct HexMesh {
         g.nx = 5;
         g.ny = 4;
         g.nz = 3;
+        g.lx = 5;  // unit cubes: integer coordinates, so the undisplaced elements have F = I exactly
+        g.ly = 4;
+        g.lz = 3;
         model = test::solid::hex_box(g);
         n = model.blocks[0].n_elements;
         std::mt19937 rng(seed);
@@ -257,7 +279,7 @@ struct HexMesh {
         v.assign(x.size(), 0);
         for (std::size_t i = 0; i < x.size(); ++i) {
             const std::size_t node = i / 3;
-            const bool still = model.x0[3 * node] < 0.45 && model.x0[3 * node + 1] < 0.55;  // the corner x, y < 2 cells
+            const bool still = model.x0[3 * node] < 2.5 && model.x0[3 * node + 1] < 2.5;  // the corner x, y <= 2
             if (!still) x[i] += amplitude * u(rng);
             v[i] = u(rng);
         }
@@ -305,9 +327,30 @@ class Hex8OgdenPairs : public ::testing::TestWithParam<std::tuple<bool, int>> {}
 TEST_P(Hex8OgdenPairs, EveryElementGetsTheSameBitsWhateverItsPartner) {
     const auto [even, ihq] = GetParam();
     const auto law = even ? viva_law() : scalp_law();
-    HexMesh m(11, 0.08);
+    HexMesh m(11, 0.3);
     const HexOutputs whole = run_hex(m, law, ihq, {0, m.n});
     ASSERT_EQ(whole.sum.diag.failure, Failure::none);
+    // Elements 0, 1 (x, y < 2) are undisplaced: F = I exactly, off the general path, paired
+    // with each other; 5, 6 (second row) pair with displaced neighbours 4 and 7.
+    for (index_t e : {index_t{0}, index_t{5}, index_t{6}}) {
+        real_t F[9];
+        const real_t* gref = &m.bs.grad0[k_hex_cache * us(e)];
+        real_t p[8][3], cc[8][3];
+        for (int a = 0; a < 8; ++a)
+            for (int j = 0; j < 3; ++j) p[a][j] = m.x[3 * us(m.model.blocks[0].nodes[8 * us(e) + us(a)]) + us(j)];
+        hex_coefficients(p, cc);
+        for (int i = 0; i < 3; ++i)
+            for (int j = 0; j < 3; ++j) {
+                F[3 * i + j] = 0;
+                for (int k = 0; k < 6; ++k) F[3 * i + j] += cc[k + 1][i] * gref[3 * k + j];
+                F[3 * i + j] /= m.bs.reference[us(e)];
+            }
+        for (int k = 0; k < 9; ++k) ASSERT_EQ(F[k], k % 4 == 0 ? 1.0 : 0.0) << "element " << e;
+    }
+    int compressed = 0;
+    for (real_t q : whole.q) compressed += q > 0;
+    EXPECT_GT(compressed, 5);
+    EXPECT_LT(compressed, 55);
     std::vector<index_t> single;
     for (index_t e = 0; e <= m.n; ++e) single.push_back(e);
     for (const auto& cuts : {std::vector<index_t>{0, 1, m.n}, single, std::vector<index_t>{0, 29, 30, 59, m.n}}) {
@@ -342,8 +385,10 @@ INSTANTIATE_TEST_SUITE_P(PathsAndHourglass, Hex8OgdenPairs,
                                     std::to_string(std::get<1>(info.param));
                          });
 
-TEST(Hex8OgdenPairs, InvertedElementIsReportedWithItsIndex) {
-    const auto law = scalp_law();
+class Hex8OgdenPairsInverted : public ::testing::TestWithParam<bool> {};
+
+TEST_P(Hex8OgdenPairsInverted, InvertedElementIsReportedWithItsIndex) {
+    const auto law = GetParam() ? viva_law() : scalp_law();
     HexMesh m(4, 0.05);
     // Fold element 33 through itself: move its top nodes below its bottom ones.
     const index_t* conn = &m.model.blocks[0].nodes[8 * 33];
@@ -359,8 +404,12 @@ TEST(Hex8OgdenPairs, InvertedElementIsReportedWithItsIndex) {
     for (int k = 0; k < 24; ++k) EXPECT_EQ(o.corner[24 * us(first) + us(k)], 0.0);
     const HexOutputs alone = run_hex(m, law, 5, {0, 1, m.n});
     expect_same_bits(o.corner, alone.corner, "corner force");
+    expect_same_bits(o.dt, alone.dt, "element step");
     EXPECT_EQ(alone.sum.diag.element, o.sum.diag.element);
 }
+
+INSTANTIATE_TEST_SUITE_P(Paths, Hex8OgdenPairsInverted, ::testing::Bool(),
+                         [](const auto& info) { return info.param ? "EvenExponents" : "General"; });
 
 }  // namespace
 }  // namespace myodyn::element
