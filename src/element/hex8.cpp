@@ -576,7 +576,7 @@ HexRangeResult hex8_hyperelastic_forces(const ElementBlock& block, const Law& la
     auto single = [&](index_t e) {
         const std::size_t ue = us(e);
         real_t* hist = hs > 0 ? history + hs * ue : nullptr;
-        HexLaneOut<real_t> o{};
+        HexLaneOut<real_t> o;
         const bool ok = hex_hyper_body(cx, e, true, [&](const real_t F[9], real_t s[6], real_t& m) {
             const material::PointResult pr = law.evaluate(F, in.dt, hist, hist, s);
             m = pr.wave_modulus;
@@ -625,7 +625,7 @@ HexRangeResult hex8_hyperelastic_forces(const ElementBlock& block, const Law& la
     if constexpr (std::is_same_v<Law, material::Ogden>) {
         // One element of an odd range through the same stages as a lane (the same bits as in a pair).
         auto odd = [&](index_t e) {
-            HexLaneOut<real_t> o{};
+            HexLaneOut<real_t> o;
             bool ok;
             if (law.all_even) {
                 ok = hex_hyper_body(cx, e, true, [&](const real_t F[9], real_t s[6], real_t& m) {
@@ -660,7 +660,7 @@ HexRangeResult hex8_hyperelastic_forces(const ElementBlock& block, const Law& la
         };
         const index_t pairs_end = e0 + 2 * ((e1 - e0) / 2);
         for (index_t e = e0; e < pairs_end; e += 2) {
-            HexLaneOut<lanes::d2> o{};
+            HexLaneOut<lanes::d2> o;
             lanes::m2 ok;
             if (law.all_even) {
                 ok = hex_hyper_body(cx, e, lanes::m2{-1, -1}, [&](const lanes::d2 F[9], lanes::d2 s[6], lanes::d2& m) {

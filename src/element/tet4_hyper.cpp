@@ -309,7 +309,10 @@ lanes::mask_t<T> tet4_ogden_lanes(const OgdenPairContext& c, index_t e, lanes::m
     cross(ed[0], ed[1], cf[3]);
     const T six_v = ed[0][0] * cf[1][0] + ed[0][1] * cf[1][1] + ed[0][2] * cf[1][2];
     auto regular = lanes::both(material_ok, lanes::both(six_v > 0.0, six_v < std::numeric_limits<real_t>::infinity()));
-    if (!any_lane(regular)) return regular;
+    if (!any_lane(regular)) {  // no lane to keep: defined outputs all the same (nothing is committed)
+        out = Tet4LaneOut<T>{};
+        return regular;
+    }
     for (int j = 0; j < 3; ++j) cf[0][j] = -(cf[1][j] + cf[2][j] + cf[3][j]);
     T sn[6], modulus;
     stress(sn, modulus);
@@ -416,7 +419,7 @@ RangeResult tet4_ogden_pairs(const ElementBlock& block, const material::Ogden& l
             T F[9], h[9], bm[6], jm1, j;
             lane_deformation_gradient(c, e, F);
             material::lane_kinematics(F, h, bm, jm1, j);
-            Tet4LaneOut<T> o{};
+            Tet4LaneOut<T> o;
             const auto ok = tet4_ogden_lanes(c, e, j > 0.0, [&](T sn[6], T& m) { material::ogden_even_stress(law, bm, jm1, j, sn, m); }, o);
             return std::pair{ok, o};
         };
@@ -459,7 +462,7 @@ RangeResult tet4_ogden_pairs(const ElementBlock& block, const material::Ogden& l
         }
         for (int p = 0; p < np; ++p) {
             const index_t e = b0 + 2 * p;
-            Tet4LaneOut<lanes::d2> o{};
+            Tet4LaneOut<lanes::d2> o;
             const lanes::m2 ok = tet4_ogden_lanes(c, e, lanes::both(sp[p].regular, powers_ok[p]),
                                                   [&](lanes::d2 sn[6], lanes::d2& m) { material::ogden_stress(law, sp[p], xpow[p], sn, m); }, o);
             for (int l = 0; l < 2; ++l) {
@@ -480,7 +483,7 @@ RangeResult tet4_ogden_pairs(const ElementBlock& block, const material::Ogden& l
         const bool powers = one.regular && material::ogden_stretch_powers(law, one.beta, x);
         if (!powers)
             for (int k = 0; k < nx; ++k) x[k] = 0;
-        Tet4LaneOut<real_t> o{};
+        Tet4LaneOut<real_t> o;
         const bool ok = tet4_ogden_lanes(c, e, powers, [&](real_t sn[6], real_t& m) { material::ogden_stress(law, one, x, sn, m); }, o);
         commit(e, ok, o.s, o.q, o.f, o.dt, o.work, o.damping);
     }
