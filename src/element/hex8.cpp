@@ -572,6 +572,19 @@ HexRangeResult hex8_hyperelastic_forces(const ElementBlock& block, const Law& la
     real_t* bulk_q = bs.bulk_q.data();
     real_t* history = bs.history.data();
     real_t* hg_energy = arrays.hourglass_energy;
+    // The results of one element that passed, in element order.
+    auto store = [&](index_t e, const HexLaneOut<real_t>& o) {
+        const std::size_t ue = us(e);
+        for (int k = 0; k < 6; ++k) stress[6 * ue + us(k)] = o.s[k];
+        bulk_q[ue] = o.q;
+        for (int k = 0; k < 24; ++k) corner_force[24 * ue + us(k)] = o.f[k];
+        elem_dt[ue] = o.dt;
+        r.internal_work += o.work;
+        r.damping_work += o.damping;
+        r.hourglass_work += o.hourglass;
+        if (hg_energy != nullptr) hg_energy[ue] += o.hourglass;
+        r.dt_min = std::min(r.dt_min, o.dt);
+    };
     // One element through the body with the law's own evaluation (any law; the fallback of the pairs).
     auto single = [&](index_t e) {
         const std::size_t ue = us(e);
@@ -588,15 +601,7 @@ HexRangeResult hex8_hyperelastic_forces(const ElementBlock& block, const Law& la
             fail_element(r, o.why, e, o.value, corner_force + 24 * ue, elem_dt);
             return;
         }
-        for (int k = 0; k < 6; ++k) stress[6 * ue + us(k)] = o.s[k];
-        bulk_q[ue] = o.q;
-        for (int k = 0; k < 24; ++k) corner_force[24 * ue + us(k)] = o.f[k];
-        elem_dt[ue] = o.dt;
-        r.internal_work += o.work;
-        r.damping_work += o.damping;
-        r.hourglass_work += o.hourglass;
-        if (hg_energy != nullptr) hg_energy[ue] += o.hourglass;
-        r.dt_min = std::min(r.dt_min, o.dt);
+        store(e, o);
     };
     // A lane of a pair: its results, or the element alone when the lane left the regular path.
     auto commit = [&](index_t e, bool ok, const HexLaneOut<lanes::d2>& o, int l) {
@@ -647,16 +652,7 @@ HexRangeResult hex8_hyperelastic_forces(const ElementBlock& block, const Law& la
                 single(e);
                 return;
             }
-            const std::size_t ue = us(e);
-            for (int k = 0; k < 6; ++k) stress[6 * ue + us(k)] = o.s[k];
-            bulk_q[ue] = o.q;
-            for (int k = 0; k < 24; ++k) corner_force[24 * ue + us(k)] = o.f[k];
-            elem_dt[ue] = o.dt;
-            r.internal_work += o.work;
-            r.damping_work += o.damping;
-            r.hourglass_work += o.hourglass;
-            if (hg_energy != nullptr) hg_energy[ue] += o.hourglass;
-            r.dt_min = std::min(r.dt_min, o.dt);
+            store(e, o);
         };
         const index_t pairs_end = e0 + 2 * ((e1 - e0) / 2);
         for (index_t e = e0; e < pairs_end; e += 2) {

@@ -54,27 +54,31 @@ struct Kinematics {
     real_t j;        // J = det F
 };
 
+// compute_kinematics for one point (T = real_t) or two lanes (material/lanes.hpp): the same steps.
+template <class T>
+inline void lane_kinematics(const T F[9], T h[9], T bm[6], T& jm1, T& j) {
+    for (int i = 0; i < 9; ++i) h[i] = F[i];
+    h[0] = h[0] - 1.0;
+    h[4] = h[4] - 1.0;
+    h[8] = h[8] - 1.0;
+    auto hht = [h](int a, int b) { return h[3 * a] * h[3 * b] + h[3 * a + 1] * h[3 * b + 1] + h[3 * a + 2] * h[3 * b + 2]; };
+    bm[0] = 2.0 * h[0] + hht(0, 0);
+    bm[1] = 2.0 * h[4] + hht(1, 1);
+    bm[2] = 2.0 * h[8] + hht(2, 2);
+    bm[3] = h[1] + h[3] + hht(0, 1);
+    bm[4] = h[5] + h[7] + hht(1, 2);
+    bm[5] = h[6] + h[2] + hht(2, 0);
+    const T tr = h[0] + h[4] + h[8];
+    const T i2 = h[0] * h[4] + h[4] * h[8] + h[8] * h[0] - h[1] * h[3] - h[5] * h[7] - h[2] * h[6];
+    const T det = h[0] * (h[4] * h[8] - h[5] * h[7]) - h[1] * (h[3] * h[8] - h[5] * h[6]) +
+                  h[2] * (h[3] * h[7] - h[4] * h[6]);
+    jm1 = tr + i2 + det;
+    j = 1.0 + jm1;
+}
+
 inline Kinematics compute_kinematics(const real_t F[9]) {
     Kinematics k;
-    for (int i = 0; i < 9; ++i) k.h[i] = F[i];
-    k.h[0] -= 1.0;
-    k.h[4] -= 1.0;
-    k.h[8] -= 1.0;
-    const real_t* h = k.h;
-    // (H H^T)_ij = sum_m H_im H_jm
-    auto hht = [h](int i, int j) { return h[3 * i] * h[3 * j] + h[3 * i + 1] * h[3 * j + 1] + h[3 * i + 2] * h[3 * j + 2]; };
-    k.bm[0] = 2 * h[0] + hht(0, 0);
-    k.bm[1] = 2 * h[4] + hht(1, 1);
-    k.bm[2] = 2 * h[8] + hht(2, 2);
-    k.bm[3] = h[1] + h[3] + hht(0, 1);
-    k.bm[4] = h[5] + h[7] + hht(1, 2);
-    k.bm[5] = h[6] + h[2] + hht(2, 0);
-    const real_t tr = h[0] + h[4] + h[8];
-    const real_t i2 = h[0] * h[4] + h[4] * h[8] + h[8] * h[0] - h[1] * h[3] - h[5] * h[7] - h[2] * h[6];
-    const real_t det = h[0] * (h[4] * h[8] - h[5] * h[7]) - h[1] * (h[3] * h[8] - h[5] * h[6]) +
-                       h[2] * (h[3] * h[7] - h[4] * h[6]);
-    k.jm1 = tr + i2 + det;
-    k.j = 1.0 + k.jm1;
+    lane_kinematics(F, k.h, k.bm, k.jm1, k.j);
     return k;
 }
 

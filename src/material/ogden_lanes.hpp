@@ -34,20 +34,8 @@ inline void ogden_spectrum(const T F[9], OgdenSpectrum<T>& sp) {
     using lanes::both;
     using lanes::max;
     // Kinematics (compute_kinematics): H = F - I, b - I = H + H^T + H H^T, J - 1.
-    T h[9];
-    for (int i = 0; i < 9; ++i) h[i] = F[i];
-    h[0] = h[0] - 1.0;
-    h[4] = h[4] - 1.0;
-    h[8] = h[8] - 1.0;
-    auto hht = [&h](int i, int j) { return h[3 * i] * h[3 * j] + h[3 * i + 1] * h[3 * j + 1] + h[3 * i + 2] * h[3 * j + 2]; };
-    const T bm[6] = {2.0 * h[0] + hht(0, 0), 2.0 * h[4] + hht(1, 1), 2.0 * h[8] + hht(2, 2),
-                     h[1] + h[3] + hht(0, 1), h[5] + h[7] + hht(1, 2), h[6] + h[2] + hht(2, 0)};
-    const T tr = h[0] + h[4] + h[8];
-    const T i2 = h[0] * h[4] + h[4] * h[8] + h[8] * h[0] - h[1] * h[3] - h[5] * h[7] - h[2] * h[6];
-    const T det = h[0] * (h[4] * h[8] - h[5] * h[7]) - h[1] * (h[3] * h[8] - h[5] * h[6]) +
-                  h[2] * (h[3] * h[7] - h[4] * h[6]);
-    sp.jm1 = tr + i2 + det;
-    sp.j = 1.0 + sp.jm1;
+    T h[9], bm[6];
+    lane_kinematics(F, h, bm, sp.jm1, sp.j);
 
     // Eigenvalues of b - I: deviator d (scaling is left out: it only keeps d^3 in range, which the
     // regular path asks for), its eigenvalues rs t_k from the scaled cubic t^3 - 3t - 2 cos3 = 0.
@@ -260,28 +248,6 @@ template <class T>
 }
 
 }  // namespace even_powers
-
-// Kinematics from H = F - I (compute_kinematics): b - I, J - 1, J.
-template <class T>
-inline void lane_kinematics(const T F[9], T h[9], T bm[6], T& jm1, T& j) {
-    for (int i = 0; i < 9; ++i) h[i] = F[i];
-    h[0] = h[0] - 1.0;
-    h[4] = h[4] - 1.0;
-    h[8] = h[8] - 1.0;
-    auto hht = [h](int a, int b) { return h[3 * a] * h[3 * b] + h[3 * a + 1] * h[3 * b + 1] + h[3 * a + 2] * h[3 * b + 2]; };
-    bm[0] = 2.0 * h[0] + hht(0, 0);
-    bm[1] = 2.0 * h[4] + hht(1, 1);
-    bm[2] = 2.0 * h[8] + hht(2, 2);
-    bm[3] = h[1] + h[3] + hht(0, 1);
-    bm[4] = h[5] + h[7] + hht(1, 2);
-    bm[5] = h[6] + h[2] + hht(2, 0);
-    const T tr = h[0] + h[4] + h[8];
-    const T i2 = h[0] * h[4] + h[4] * h[8] + h[8] * h[0] - h[1] * h[3] - h[5] * h[7] - h[2] * h[6];
-    const T det = h[0] * (h[4] * h[8] - h[5] * h[7]) - h[1] * (h[3] * h[8] - h[5] * h[6]) +
-                  h[2] * (h[3] * h[7] - h[4] * h[6]);
-    jm1 = tr + i2 + det;
-    j = 1.0 + jm1;
-}
 
 // sigma (Cauchy, Voigt, without Prony terms) and the P-wave modulus for an all-even set from
 // b - I (bm) and J; regular where J > 0 (else the outputs are meaningless).

@@ -251,7 +251,7 @@ TEST_P(Tet4OgdenPairs, InvertedElementIsReportedWithItsIndex) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Paths, Tet4OgdenPairs, ::testing::Bool(),
-                         [](const auto& info) { return info.param ? "EvenExponents" : "General"; });
+                         [](const auto& tp) { return tp.param ? "EvenExponents" : "General"; });
 
 // ---- hex8 ELFORM 1 ----
 
@@ -380,9 +380,9 @@ TEST_P(Hex8OgdenPairs, EveryElementGetsTheSameBitsWhateverItsPartner) {
 }
 
 INSTANTIATE_TEST_SUITE_P(PathsAndHourglass, Hex8OgdenPairs,
-                         ::testing::Combine(::testing::Bool(), ::testing::Values(1, 2, 5)), [](const auto& info) {
-                             return std::string(std::get<0>(info.param) ? "EvenExponents" : "General") + "Ihq" +
-                                    std::to_string(std::get<1>(info.param));
+                         ::testing::Combine(::testing::Bool(), ::testing::Values(1, 2, 5)), [](const auto& tp) {
+                             return std::string(std::get<0>(tp.param) ? "EvenExponents" : "General") + "Ihq" +
+                                    std::to_string(std::get<1>(tp.param));
                          });
 
 class Hex8OgdenPairsInverted : public ::testing::TestWithParam<bool> {};
@@ -409,7 +409,7 @@ TEST_P(Hex8OgdenPairsInverted, InvertedElementIsReportedWithItsIndex) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Paths, Hex8OgdenPairsInverted, ::testing::Bool(),
-                         [](const auto& info) { return info.param ? "EvenExponents" : "General"; });
+                         [](const auto& tp) { return tp.param ? "EvenExponents" : "General"; });
 
 }  // namespace
 }  // namespace myodyn::element
