@@ -7,7 +7,8 @@
 //   hex1v_ogden1   hex8 ELFORM 1, IHQ 1 (viscous), same law
 //   hex2_ogden1    hex8 ELFORM 2 (8 points, F-bar), same law
 //   hex1_ogden2    hex8 ELFORM 1, IHQ 5, the 2-term set with a negative pair (non-integer alpha)
-// Each figure is the best of `repeats` timings of `reps` force phases on one thread (the best is
+// Each figure is the best of `repeats` timings of `reps` force phases on one thread, and on two
+// (the last column; the same model, OpenMP over the element tasks) (the best is
 // the least disturbed by other processes); the OpenRadioss bar (670 ns, Ogden hex8, one core) is
 // the brief's figure. With a case name as argument, runs only that case `reps` times (for
 // callgrind: valgrind --tool=callgrind --toggle-collect='myodyn::solver::compute_internal_forces*'
@@ -126,14 +127,17 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "bench_solids: unknown case %s\n", argv[1]);
         return 2;
     }
-    std::printf("%-14s %10s %10s %12s\n", "case", "elements", "ns/el-cyc", "670 ns / x");
+    std::printf("%-14s %10s %10s %12s %22s %12s\n", "case", "elements", "ns/el-cyc", "670 ns / x", "", "2 threads");
     double reference = 0;
     for (const Case& c : k_cases) {
         Fixture f(c.make());
+        omp_set_num_threads(1);
         const double ns = ns_per_element_cycle(f, 10, 5);
+        omp_set_num_threads(2);
+        const double ns2 = ns_per_element_cycle(f, 10, 5);
         if (reference == 0) reference = ns;
-        std::printf("%-14s %10d %10.1f %12.2f   (x %.2f of tet10)\n", c.name, static_cast<int>(f.model.n_elements()), ns,
-                    670.0 / ns, ns / reference);
+        std::printf("%-14s %10d %10.1f %12.2f   (x %.2f of tet10) %12.1f\n", c.name, static_cast<int>(f.model.n_elements()),
+                    ns, 670.0 / ns, ns / reference, ns2);
     }
     return 0;
 }
